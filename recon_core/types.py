@@ -1,0 +1,96 @@
+"""Small dataclasses shared by several stages.
+
+Each stage module defines its own result types; only what crosses stages lives here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .errors import CancelledError
+
+#: progress(fraction in 0..1, message) -> None; raise CancelledError (or return
+#: False) to stop. Stages call it between and inside long steps.
+ProgressFn = Callable[[float, str], "bool | None"]
+
+
+def no_progress(fraction: float, message: str) -> None:
+    """The default progress callback: does nothing."""
+
+
+def report_progress(progress: ProgressFn | None, fraction: float, message: str) -> None:
+    """Call ``progress`` and turn an explicit ``False`` into :class:`CancelledError`."""
+    if progress is None:
+        return
+    if progress(min(max(fraction, 0.0), 1.0), message) is False:
+        raise CancelledError(message)
+
+
+@dataclass(frozen=True, eq=False)
+class View:
+    """One scanner station (one scan) in its own frame.
+
+    Attributes:
+        name: the input file name, with ``#<index>`` for a multi-scan E57.
+        points: (N, 3) float64, millimetres, in the view's own frame.
+        normals: (N, 3) float64 unit vectors or None.
+        intensity: (N,) float64 or None.
+        row, col: (N,) int32 scan-line order (structured grids) or None.
+        T_world_view_hint: (4, 4) float64 pose from the file (E57 pose) or None;
+            translation in millimetres.
+        source: the path the view was read from ("" for generated views).
+    """
+
+    name: str
+    points: np.ndarray
+    normals: np.ndarray | None = None
+    intensity: np.ndarray | None = None
+    row: np.ndarray | None = None
+    col: np.ndarray | None = None
+    T_world_view_hint: np.ndarray | None = None
+    source: str = ""
+    meta: dict = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return int(self.points.shape[0])
+
+    @property
+    def is_structured(self) -> bool:
+        return self.row is not None and self.col is not None
+
+    def subset(self, mask_or_index: np.ndarray) -> View:
+        """The same view restricted to a boolean mask or an index array."""
+
+        def take(a: np.ndarray | None) -> np.ndarray | None:
+            return None if a is None else a[mask_or_index]
+
+        return replace(
+            self,
+            points=self.points[mask_or_index],
+            normals=take(self.normals),
+            intensity=take(self.intensity),
+            row=take(self.row),
+            col=take(self.col),
+        )
+
+
+def transform_points(T: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Apply a (4, 4) rigid transform to (N, 3) points (column-vector convention)."""
+    return points @ T[:3, :3].T + T[:3, 3]
+
+
+def transform_normals(T: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """Rotate (N, 3) normals by the rotation part of a rigid transform."""
+    return normals @ T[:3, :3].T
+
+
+def invert_rigid(T: np.ndarray) -> np.ndarray:
+    """Inverse of a rigid (4, 4) transform without a general matrix inverse."""
+    R = T[:3, :3]
+    out = np.eye(4)
+    out[:3, :3] = R.T
+    out[:3, 3] = -R.T @ T[:3, 3]
+    return out
