@@ -94,3 +94,29 @@ def invert_rigid(T: np.ndarray) -> np.ndarray:
     out[:3, :3] = R.T
     out[:3, 3] = -R.T @ T[:3, 3]
     return out
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """A triangle mesh in millimetres.
+
+    Attributes:
+        vertices: (V, 3) float64.
+        triangles: (F, 3) int64 vertex indices, counter-clockwise seen from outside
+            (where an outside exists; hull and blade shells may be open).
+        vertex_normals: (V, 3) float64 unit vectors or None.
+        vertex_scalars: named (V,) float64 arrays (densities, deviation, ...).
+    """
+
+    vertices: np.ndarray
+    triangles: np.ndarray
+    vertex_normals: np.ndarray | None = None
+    vertex_scalars: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def n_vertices(self) -> int:
+        return int(self.vertices.shape[0])
+
+    @property
+    def n_triangles(self) -> int:
+        return int(self.triangles.shape[0])
