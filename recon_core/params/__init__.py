@@ -5,3 +5,9 @@ pull in the geometry stack. One file per stage; every field has a default, a uni
 (in its name or description) and a range. Algorithms take plain values; the
 pipeline reads these models and passes the values on.
 """
+
+from __future__ import annotations
+
+from .pipeline import PipelineParams
+
+__all__ = ["PipelineParams"]
