@@ -112,8 +112,23 @@ def make_settings(tmp: Path, profile: str = "embedded", *, pg: str | None = None
     return Settings(_env_file=None, **kw)  # type: ignore[call-arg]
 
 
+@pytest.fixture(scope="session")
+def sqlite_template(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A migrated SQLite database, copied into each test (migrating takes ~1 s)."""
+    from services.db import get_engine, migrate
+
+    path = tmp_path_factory.mktemp("template") / "hullscan.db"
+    url = f"sqlite:///{path}"
+    migrate(url)
+    get_engine(url).dispose()
+    return path
+
+
 @pytest.fixture
-def settings(tmp_path: Path) -> Settings:
+def settings(tmp_path: Path, sqlite_template: Path) -> Settings:
+    import shutil
+
+    shutil.copyfile(sqlite_template, tmp_path / "hullscan.db")
     return make_settings(tmp_path)
 
 
@@ -139,3 +154,32 @@ def other_key(settings: Settings, client: Any) -> str:
     from services.keys import create_key
 
     return create_key("globex", settings=settings)
+
+
+@pytest.fixture
+def live(settings: Settings) -> Iterator[str]:
+    """The API served by uvicorn in a thread of this process: its base URL."""
+    import threading
+    import time
+
+    import uvicorn
+
+    from api.main import create_app
+
+    from .helpers import free_port
+
+    port = free_port()
+    server = uvicorn.Server(uvicorn.Config(create_app(settings), host="127.0.0.1", port=port,
+                                           log_level="warning", access_log=False))
+    th = threading.Thread(target=server.run, daemon=True)
+    th.start()
+    t0 = time.monotonic()
+    while not server.started:
+        if time.monotonic() - t0 > 20 or not th.is_alive():
+            raise RuntimeError("uvicorn did not start")
+        time.sleep(0.05)
+    try:
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        server.should_exit = True
+        th.join(10)
