@@ -117,12 +117,29 @@ def test_shipyard_coordinates_keep_the_bar(tmp_path, fmt):
     assert check.ok and check.max_sample_error_mm < BAR_MM
 
 
+def test_blade_with_collapsed_tip(tmp_path, fmt):
+    """A blade closed at its tip (the last row of poles one point): the tip becomes a
+    degenerated edge, the root the only free edge; trimmed into the hub, the shell's
+    only free edges are the hub's rims."""
+    from recon_core.bspline import SurfaceArrays
+
+    b = blade()
+    ctrl = b.ctrl.copy()
+    ctrl[:, -1] = ctrl[:, -1].mean(axis=0)
+    tip = SurfaceArrays(3, 3, b.knots_u, b.knots_v, ctrl)
+    _, report, check = _write_and_verify(tmp_path, fmt, [("blade", tip)])
+    assert (report.free_edges, report.shared_edges) == (1, 1)  # root rim; seam
+    assert check.ok
+    patches = [("hub", cylinder()), ("blade", tip)]
+    model = trim_and_join(patches)
+    assert model.n_shells == 1 and model.free_edges == 2 and model.shell_valid
+    path = tmp_path / f"closed{SUFFIX[fmt]}"
+    WRITERS[fmt](path, model)
+    check = verify_cad_file(path, patches, model=model)
+    assert check.ok and check.free_edges == 2
+
+
 # ------------------------------------------------------------------ trimming
-
-
-def _hub_and_blade_vertices(mesh):
-    r = np.hypot(mesh.vertices[:, 0], mesh.vertices[:, 1])
-    return r
 
 
 @pytest.mark.parametrize("seam_deg, removed", [(0.0, 3), (100.0, 2)])
@@ -270,7 +287,7 @@ def test_read_cad_mesh_of_sewn_patches(tmp_path, fmt):
         (np.ones(2 * len(t)), (np.r_[t[:, 0], t[:, 1]], np.r_[t[:, 1], t[:, 2]])),
         shape=(mesh.n_vertices,) * 2,
     )
-    n_comp, label = connected_components(g, directed=False)
+    _, label = connected_components(g, directed=False)
     assert len(np.unique(label[np.unique(t)])) == 1
     # normals follow the winding and the surface orientation
     a, b, c = (mesh.vertices[mesh.triangles[:, k]] for k in range(3))
