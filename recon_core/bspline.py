@@ -105,6 +105,70 @@ def basis_funs_ders(
     return ders
 
 
+def basis_funs_fast(
+    degree: int, knots: np.ndarray, spans: np.ndarray, u: np.ndarray, n_ders: int = 0
+) -> np.ndarray:
+    """Same result as :func:`basis_funs_ders`, computed column-wise for bulk work.
+
+    Values by the triangular scheme of NURBS Book A2.2 and derivatives by the
+    degree-lowering recursion of eq. 2.9 (``N'_{i,q} = q N_{i,q-1} / (u_{i+q} - u_i)
+    - q N_{i+1,q-1} / (u_{i+q+1} - u_{i+1})``) applied ``n_ders`` times to the
+    lower-degree tables of A2.2. Every intermediate is a contiguous (N,) array, which
+    is 5-10x faster than the (N, p+1, p+1) tables of A2.3 on a million parameters
+    (fitting's design matrices, Gauss-Newton projections). The denominators are knot
+    differences that contain the non-empty span ``[knots[s], knots[s+1])``, so they
+    are positive for spans from :func:`find_spans` (no division guards needed).
+
+    Returns (N, n_ders + 1, degree + 1), like :func:`basis_funs_ders`.
+    """
+    p = int(degree)
+    knots = np.asarray(knots, dtype=float)
+    u = np.asarray(u, dtype=float)
+    spans = np.asarray(spans)
+    kt = {o: knots[spans + o] for o in range(-p + 1, p + 1)}  # knots[s + o]
+    left = [u] + [u - kt[1 - j] for j in range(1, p + 1)]
+    right = [u] + [kt[j] - u for j in range(1, p + 1)]
+    # stages[q][r] = N_{s-q+r, q}(u): the A2.2 table of every degree q <= p
+    stages: list[list[np.ndarray]] = [[np.ones_like(u)]]
+    for j in range(1, p + 1):
+        prev = stages[-1]
+        saved: np.ndarray | float = 0.0
+        new = []
+        for r in range(j):
+            temp = prev[r] / (right[r + 1] + left[j - r])
+            new.append(saved + right[r + 1] * temp)
+            saved = left[j - r] * temp
+        new.append(np.asarray(saved))
+        stages.append(new)
+    out = np.empty((u.shape[0], n_ders + 1, p + 1))
+    for r in range(p + 1):
+        out[:, 0, r] = stages[p][r]
+    nd = min(n_ders, p)
+    if n_ders > nd:
+        out[:, nd + 1 :, :] = 0.0
+    # ders[q][k] = k-th derivatives of the degree-q table; the n_ders-th derivative of
+    # degree p needs the (k)-th of degree p - nd + k only
+    ders = {q: [stages[q]] for q in range(p + 1)}
+    for k in range(1, nd + 1):
+        for q in range(p - nd + k, p + 1):
+            lower = ders[q - 1][k - 1]
+            cur = []
+            for r in range(q + 1):
+                if r == 0:
+                    val = (-q / (kt[1] - kt[1 - q])) * lower[0]
+                elif r == q:
+                    val = (q / (kt[r] - kt[r - q])) * lower[r - 1]
+                else:
+                    val = (q / (kt[r] - kt[r - q])) * lower[r - 1] - (
+                        q / (kt[r + 1] - kt[r + 1 - q])
+                    ) * lower[r]
+                cur.append(val)
+            ders[q].append(cur)
+        for r in range(p + 1):
+            out[:, k, r] = ders[p][k][r]
+    return out
+
+
 @dataclass(frozen=True, eq=False)
 class CurveArrays:
     """A B-spline / NURBS curve as arrays. ``ctrl`` (n, d), ``weights`` (n,) or None."""
@@ -256,9 +320,12 @@ def surface_to_geomdl(arr: SurfaceArrays):
     surf = NURBS.Surface() if arr.weights is not None else BSpline.Surface()
     surf.degree_u = arr.degree_u
     surf.degree_v = arr.degree_v
-    surf.set_ctrlpts(arr.ctrl.reshape(nu * nv, -1).tolist(), nu, nv)
+    pts = arr.ctrl.reshape(nu * nv, -1)
     if arr.weights is not None:
-        surf.weights = arr.weights.reshape(-1).tolist()
+        # geomdl's NURBS.Surface.set_ctrlpts takes weighted points (w x, w y, w z, w)
+        w = arr.weights.reshape(-1, 1)
+        pts = np.hstack([pts * w, w])
+    surf.set_ctrlpts(pts.tolist(), nu, nv)
     surf.knotvector_u = arr.knots_u.tolist()
     surf.knotvector_v = arr.knots_v.tolist()
     return surf

@@ -85,3 +85,15 @@ def test_partition_of_unity():
     knots = np.array(_knots(12, 3, rng))
     c = CurveArrays(3, knots, np.ones((12, 1)))
     np.testing.assert_allclose(c.evaluate(rng.uniform(0, 1, 100))[0], 1.0, rtol=1e-12)
+
+
+def test_rational_surface_roundtrip_through_geomdl_evaluates_the_same():
+    rng = np.random.default_rng(5)
+    arr = surface_from_geomdl(_geomdl_surface(True, rng))
+    g = surface_to_geomdl(arr)
+    back = surface_from_geomdl(g)
+    np.testing.assert_allclose(back.ctrl, arr.ctrl, rtol=1e-12)
+    np.testing.assert_allclose(back.weights, arr.weights, rtol=1e-12)
+    uv = rng.uniform(0, 1, (20, 2))
+    ref = np.array([g.evaluate_single(tuple(t)) for t in uv])
+    np.testing.assert_allclose(arr.evaluate(uv[:, 0], uv[:, 1]), ref, rtol=1e-10, atol=1e-10)
