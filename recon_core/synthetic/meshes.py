@@ -88,10 +88,11 @@ def _parse_obj(path: Path, data: bytes) -> tuple[np.ndarray, np.ndarray]:
     v_rows: list[list[str]] = []
     faces: list[list[str]] = []
     v_before: list[int] = []  # vertices defined before each face (for relative indices)
-    for line in lines:
-        if line.startswith("v "):
+    for line in lines:  # text parsing: one pass over the lines
+        key = line[:2]
+        if key in ("v ", "v\t"):
             v_rows.append(line.split()[1:4])
-        elif line.startswith("f "):
+        elif key in ("f ", "f\t"):
             faces.append([tok.split("/", 1)[0] for tok in line.split()[1:]])
             v_before.append(len(v_rows))
     if not v_rows:

@@ -144,3 +144,16 @@ def test_hull_setup_overlaps_link_every_view(exact_hull_scans):
     assert M[0, 1] > 0.5 and M[2, 3] > 0.5
     assert min(M[4, :4].max(), M[:4, 4].max()) > 0.2
     assert all(max(M[4, k], M[k, 4]) > 0.2 for k in range(4))
+
+
+def test_hull_setup_stations_depend_on_the_seed_only_a_little():
+    _, _, a = hull_scan_setup(n_views=5, seed=0)
+    _, _, b = hull_scan_setup(n_views=5, seed=0)
+    _, _, c = hull_scan_setup(n_views=5, seed=1)
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a, c)
+    assert np.max(np.abs(a - c)) < 800.0  # jitter, not a different set-up
+    _, _, f = hull_scan_setup(n_views=4, freeboard_mm=100.0)
+    assert f.shape == (4, 3) and f[0, 2] == pytest.approx(100.0 - 0.4 * T, abs=0.05 * T)
+    with pytest.raises(ParameterError):
+        hull_scan_setup(n_views=2)

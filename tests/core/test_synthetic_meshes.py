@@ -85,8 +85,8 @@ def test_obj_relative_indices_texture_slashes_and_fans(tmp_path):
     p.write_text(
         "# test\ng a\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 1.5 0\n"
         "vt 0 0\nvn 0 0 1\n"
-        "f 1/1/1 2/1/1 3/1/1 5//1 4\n"
-        "f -3 -2 -1\n"
+        "f 1/1/1 2/1/1 3/1/1 5//1 4\r\n"
+        "f\t-3 -2 -1\n"
     )
     V, F = load_mesh(p, unit="cm")
     np.testing.assert_allclose(V[4], [5.0, 15.0, 0.0])
