@@ -1,0 +1,317 @@
+"""Per-view preparation: spacing, voxel pyramid, oriented normals, FPFH.
+
+Everything a pair registration needs from one view is computed once here
+(:func:`prepare_view`) and carried as plain arrays in :class:`PreparedView`, so the
+service can compute it on one worker and ship it (``to_npz`` / ``from_npz``) to the
+workers that register pairs.
+
+Scales are **derived from the data**, never tuned per data set:
+
+* ``spacing_mm``: median nearest-neighbour distance of the raw view;
+* the coarse voxel (:func:`choose_voxel_size`) is the edge that leaves about
+  ``coarse_points`` occupied voxels per view (occupied voxels ~ area / voxel^2, solved
+  from a trial count), at least 3 spacings; the fine voxel leaves about
+  ``fine_points``, at least 1.5 spacings (voxel centroids average the scanner noise);
+* normal radius 2.5 voxels, FPFH radius 5 voxels (Rusu, Blodow & Beetz 2009, the
+  usual 2x / 5x of the Open3D global registration tutorial).
+
+Normals are oriented consistently (FPFH depends on their sign): from the view's own
+normals if it has them, else towards ``view.meta["viewpoint_mm"]`` (the scanner
+position in the view's frame) if given, else by consistent tangent-plane propagation
+(Hoppe et al. 1992, Open3D ``orient_normals_consistent_tangent_plane``) with the
+global sign chosen so that most normals point away from the view's centroid (outward
+on the closed or convex objects we scan). Finer levels copy the orientation of the
+nearest coarse normal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import open3d as o3d
+from scipy.spatial import cKDTree
+
+from ..errors import ParameterError
+from ..types import View
+
+#: minimum points a view must keep after thinning to be registered at all
+MIN_POINTS = 30
+
+
+def _as_points(points: np.ndarray, name: str = "points") -> np.ndarray:
+    p = np.asarray(points, dtype=np.float64)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ParameterError(f"{name} must be (N, 3), got {p.shape}")
+    if p.shape[0] < MIN_POINTS:
+        raise ParameterError(f"{name}: {p.shape[0]} points, need at least {MIN_POINTS}")
+    if not np.all(np.isfinite(p)):
+        raise ParameterError(f"{name} contains NaN or infinite coordinates")
+    return p
+
+
+def estimate_spacing(points: np.ndarray, sample: int = 4000, seed: int = 0) -> float:
+    """Median nearest-neighbour distance (mm) of ``sample`` random points of the cloud."""
+    p = _as_points(points)
+    rng = np.random.default_rng(seed)
+    idx = rng.choice(p.shape[0], size=min(sample, p.shape[0]), replace=False)
+    d, _ = cKDTree(p).query(p[idx], k=2)
+    s = float(np.median(d[:, 1]))
+    if not s > 0:
+        raise ParameterError("points coincide: the spacing is zero")
+    return s
+
+
+def bbox_diagonal(points: np.ndarray) -> float:
+    """Length (mm) of the axis-aligned bounding box diagonal."""
+    p = np.asarray(points, dtype=np.float64)
+    return float(np.linalg.norm(p.max(0) - p.min(0)))
+
+
+def _occupied_voxels(points: np.ndarray, voxel: float) -> int:
+    key = np.floor((points - points.min(0)) / voxel).astype(np.int64)
+    return int(np.unique(key, axis=0).shape[0])
+
+
+def voxel_for_count(points: np.ndarray, n_target: int, min_voxel: float = 0.0) -> float:
+    """Voxel edge (mm) leaving about ``n_target`` occupied voxels (surface ~ area / v^2).
+
+    Two fixed-point steps from a trial size; clamped below by ``min_voxel``.
+    """
+    p = _as_points(points)
+    if n_target < 10:
+        raise ParameterError("n_target must be >= 10")
+    rng = np.random.default_rng(0)
+    sub = p if p.shape[0] <= 200_000 else p[rng.choice(p.shape[0], 200_000, replace=False)]
+    v = max(bbox_diagonal(sub) / np.sqrt(n_target), 1e-9)
+    for _ in range(3):
+        occ = _occupied_voxels(sub, v)
+        v = v * np.sqrt(occ / n_target)
+    return float(max(v, min_voxel))
+
+
+def choose_voxel_sizes(
+    views: list[View], coarse_points: int = 2500, fine_points: int = 20000
+) -> tuple[float, float]:
+    """The (coarse, fine) voxel edges (mm) shared by all views: medians over views."""
+    if not views:
+        raise ParameterError("no views")
+    coarse, fine = [], []
+    for v in views:
+        s = estimate_spacing(v.points)
+        coarse.append(voxel_for_count(v.points, coarse_points, 3.0 * s))
+        fine.append(voxel_for_count(v.points, fine_points, 1.5 * s))
+    c, f = float(np.median(coarse)), float(np.median(fine))
+    return c, min(f, c / 2.0)
+
+
+def choose_voxel_size(views: list[View], coarse_points: int = 2500) -> float:
+    """The coarse voxel edge (mm) for the global stage, shared by all views."""
+    return choose_voxel_sizes(views, coarse_points)[0]
+
+
+@dataclass(frozen=True, eq=False)
+class PreparedView:
+    """One view thinned for registration (plain arrays, in the view's own frame).
+
+    Attributes:
+        name: the view's name.
+        spacing_mm: median nearest-neighbour spacing of the raw points.
+        diameter_mm: bounding-box diagonal of the raw points.
+        n_raw: number of raw points.
+        voxels_mm: voxel edge of each level, coarse to fine.
+        points: per level (N_l, 3) float64 voxel centroids.
+        normals: per level (N_l, 3) float64 unit normals, consistently oriented.
+        fpfh: (N_0, 33) float64 FPFH descriptors of the coarse level.
+        noise_mm: robust RMS distance of fine points from their local plane (roughness).
+        oriented_by: "view_normals" | "viewpoint" | "propagation".
+        boundary: (N_fine,) bool, fine points within 2.5 fine voxels of the scan's
+            boundary (silhouettes, holes): see :func:`boundary_band`.
+    """
+
+    name: str
+    spacing_mm: float
+    diameter_mm: float
+    n_raw: int
+    voxels_mm: tuple[float, ...]
+    points: tuple[np.ndarray, ...]
+    normals: tuple[np.ndarray, ...]
+    fpfh: np.ndarray
+    noise_mm: float
+    oriented_by: str
+    boundary: np.ndarray
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def n_levels(self) -> int:
+        return len(self.voxels_mm)
+
+    @property
+    def centroid(self) -> np.ndarray:
+        return self.points[-1].mean(axis=0)
+
+    def to_npz_dict(self) -> dict[str, np.ndarray]:
+        """Arrays for ``numpy.savez`` (the service ships prepared views between workers)."""
+        out: dict[str, np.ndarray] = {
+            "name": np.array(self.name),
+            "scalars": np.array([self.spacing_mm, self.diameter_mm, self.n_raw, self.noise_mm]),
+            "voxels_mm": np.array(self.voxels_mm),
+            "fpfh": self.fpfh,
+            "oriented_by": np.array(self.oriented_by),
+            "boundary": self.boundary,
+        }
+        for i, (p, n) in enumerate(zip(self.points, self.normals, strict=True)):
+            out[f"points_{i}"] = p
+            out[f"normals_{i}"] = n
+        return out
+
+    @classmethod
+    def from_npz_dict(cls, d) -> PreparedView:
+        vox = tuple(float(x) for x in np.asarray(d["voxels_mm"]))
+        s = np.asarray(d["scalars"], dtype=np.float64)
+        return cls(
+            name=str(d["name"]),
+            spacing_mm=float(s[0]),
+            diameter_mm=float(s[1]),
+            n_raw=int(s[2]),
+            voxels_mm=vox,
+            points=tuple(np.asarray(d[f"points_{i}"]) for i in range(len(vox))),
+            normals=tuple(np.asarray(d[f"normals_{i}"]) for i in range(len(vox))),
+            fpfh=np.asarray(d["fpfh"]),
+            noise_mm=float(s[3]),
+            oriented_by=str(d["oriented_by"]),
+            boundary=np.asarray(d["boundary"], dtype=bool),
+        )
+
+
+def _pcd(points: np.ndarray, normals: np.ndarray | None = None) -> o3d.geometry.PointCloud:
+    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
+    if normals is not None:
+        pc.normals = o3d.utility.Vector3dVector(normals)
+    return pc
+
+
+def _normals(points: np.ndarray, radius: float) -> np.ndarray:
+    pc = _pcd(points)
+    pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius, max_nn=30))
+    return np.asarray(pc.normals).copy()
+
+
+def _orient_coarse(
+    view: View, pts: np.ndarray, nrm: np.ndarray, voxel: float
+) -> tuple[np.ndarray, str]:
+    """Consistently oriented coarse normals and how the orientation was found."""
+    if view.normals is not None:
+        _, idx = cKDTree(view.points).query(pts, k=1)
+        ref = np.asarray(view.normals, dtype=np.float64)[idx]
+        return np.where((np.sum(nrm * ref, 1) < 0)[:, None], -nrm, nrm), "view_normals"
+    vp = view.meta.get("viewpoint_mm") if view.meta else None
+    if vp is not None:
+        vp = np.asarray(vp, dtype=np.float64).reshape(3)
+        flip = np.sum(nrm * (vp - pts), 1) < 0
+        return np.where(flip[:, None], -nrm, nrm), "viewpoint"
+    pc = _pcd(pts, nrm)
+    pc.orient_normals_consistent_tangent_plane(10)
+    n2 = np.asarray(pc.normals).copy()
+    if np.mean(np.sum(n2 * (pts - pts.mean(0)), 1) > 0) < 0.5:
+        n2 = -n2
+    return n2, "propagation"
+
+
+def _fpfh(points: np.ndarray, normals: np.ndarray, radius: float) -> np.ndarray:
+    feat = o3d.pipelines.registration.compute_fpfh_feature(
+        _pcd(points, normals), o3d.geometry.KDTreeSearchParamHybrid(radius=radius, max_nn=100)
+    )
+    return np.asarray(feat.data).T.copy()
+
+
+def _roughness(points: np.ndarray, normals: np.ndarray, k: int = 12) -> float:
+    """Robust RMS distance of points from the plane of their k neighbours (mm)."""
+    k = min(k, points.shape[0] - 1)
+    _, idx = cKDTree(points).query(points, k=k + 1)
+    nb = points[idx[:, 1:]]
+    c = nb.mean(axis=1)
+    d = np.abs(np.sum((points - c) * normals, axis=1))
+    return float(1.4826 * np.median(d))
+
+
+def boundary_band(points: np.ndarray, normals: np.ndarray, width_mm: float, k: int = 16) -> np.ndarray:
+    """(N,) bool: points within ``width_mm`` of the cloud's boundary (silhouette, holes).
+
+    A point is on the boundary when the centroid of its k neighbours, projected on its
+    tangent plane, is shifted by more than 0.3 of their mean distance (an interior
+    point is surrounded on all sides). Range data near silhouettes is the least
+    reliable (grazing incidence, edge curl), and nearest-plane pairs that end on the
+    other view's boundary are biased: Turk & Levoy (1994, "Zippered polygon meshes from
+    range images", section 4) drop such pairs from ICP, and so does :mod:`.joint`.
+    """
+    kk = min(k, points.shape[0] - 1)
+    tree = cKDTree(points)
+    d, idx = tree.query(points, k=kk + 1)
+    shift = points[idx[:, 1:]].mean(axis=1) - points
+    shift -= np.sum(shift * normals, axis=1)[:, None] * normals
+    edge = np.linalg.norm(shift, axis=1) > 0.3 * d[:, 1:].mean(axis=1)
+    if not edge.any():
+        return edge
+    dist, _ = cKDTree(points[edge]).query(points, k=1, distance_upper_bound=width_mm)
+    return np.isfinite(dist)
+
+
+def prepare_view(
+    view: View,
+    voxel_mm: float,
+    fine_voxel_mm: float | None = None,
+    n_levels: int = 3,
+) -> PreparedView:
+    """Thin one view into a voxel pyramid with oriented normals and coarse FPFH.
+
+    Args:
+        view: the scan in its own frame (mm).
+        voxel_mm: the coarse voxel edge (from :func:`choose_voxel_size`).
+        fine_voxel_mm: the finest level's voxel (default: voxel_mm / 4, at least
+            1.5 spacings).
+        n_levels: pyramid levels from coarse to fine (>= 2), geometric in between.
+
+    Raises:
+        ParameterError: bad sizes, or too few points left after thinning.
+    """
+    pts = _as_points(view.points, f"view {view.name!r}")
+    if not (np.isfinite(voxel_mm) and voxel_mm > 0):
+        raise ParameterError(f"voxel_mm must be > 0, got {voxel_mm}")
+    if n_levels < 2:
+        raise ParameterError("n_levels must be >= 2")
+    spacing = estimate_spacing(pts)
+    fine = fine_voxel_mm if fine_voxel_mm is not None else max(voxel_mm / 4.0, 1.5 * spacing)
+    if not (np.isfinite(fine) and 0 < fine <= voxel_mm):
+        raise ParameterError(f"fine_voxel_mm must be in (0, {voxel_mm}], got {fine}")
+    voxels = tuple(float(v) for v in np.geomspace(voxel_mm, fine, n_levels))
+    full = _pcd(pts)
+    lvl_pts, lvl_nrm = [], []
+    for i, v in enumerate(voxels):
+        p = np.asarray(full.voxel_down_sample(v).points).copy()
+        if p.shape[0] < MIN_POINTS:
+            raise ParameterError(
+                f"view {view.name!r}: only {p.shape[0]} points left at voxel {v:.3g} mm"
+            )
+        n = _normals(p, 2.5 * v)
+        if i == 0:
+            n, how = _orient_coarse(view, p, n, v)
+        else:
+            _, idx = cKDTree(lvl_pts[0]).query(p, k=1)
+            n = np.where((np.sum(n * lvl_nrm[0][idx], 1) < 0)[:, None], -n, n)
+        lvl_pts.append(p)
+        lvl_nrm.append(n)
+    fpfh = _fpfh(lvl_pts[0], lvl_nrm[0], 5.0 * voxels[0])
+    return PreparedView(
+        name=view.name,
+        spacing_mm=spacing,
+        diameter_mm=bbox_diagonal(pts),
+        n_raw=pts.shape[0],
+        voxels_mm=voxels,
+        points=tuple(lvl_pts),
+        normals=tuple(lvl_nrm),
+        fpfh=fpfh,
+        noise_mm=_roughness(lvl_pts[-1], lvl_nrm[-1]),
+        oriented_by=how,
+        boundary=boundary_band(lvl_pts[-1], lvl_nrm[-1], 2.5 * voxels[-1]),
+    )

@@ -1,0 +1,288 @@
+"""Multi-view registration: candidate pairs -> pair registrations -> graph -> joint LS.
+
+The orchestrator of the registration stage (DESIGN.md section 2), one step per
+function so the service can spread the per-view and per-pair work over workers:
+
+1. :func:`choose_voxel_sizes` / :func:`prepare_view` per view (:mod:`.features`);
+2. :func:`candidate_pairs`: every pair (or, with pose hints, the pairs whose hinted
+   extents meet);
+3. :func:`register_pair` per pair (:mod:`.pairwise`), stopped at the middle pyramid
+   level: its job is the right basin, not the last micrometre;
+4. :func:`solve_multiview`: a cycle-consistent spanning tree plus loop closures over
+   all verified hypotheses (:mod:`.graph`), a pose graph (:mod:`.posegraph`), then the
+   joint point-to-plane least squares over every overlapping pair at the fine level
+   (:mod:`.joint`); views that end up on no other view are reported failed.
+
+:func:`register_views` chains them; :func:`merge_views` concatenates the registered
+views (never the failed ones).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from ..errors import ParameterError, RegistrationError
+from ..params.registration import RegistrationParams
+from ..types import ProgressFn, View, invert_rigid, report_progress, transform_points
+from .features import PreparedView, choose_voxel_sizes, prepare_view
+from .graph import select_edges
+from .joint import joint_refine
+from .pairwise import PairResult, register_pair
+from .posegraph import optimise_pose_graph
+from .results import MultiViewResult, PairRegistration, ViewRegistration
+
+
+def candidate_pairs(
+    prepared: list[PreparedView],
+    hints: list[np.ndarray] | None = None,
+    max_views_all_pairs: int = 30,
+) -> list[tuple[int, int]]:
+    """Pairs (i, j), i < j, worth registering.
+
+    Without hints every pair (up to ``max_views_all_pairs`` views; beyond that, each
+    view's 8 most similar views by mean FPFH descriptor). With hints, the pairs whose
+    hinted world bounding boxes, grown by two coarse voxels, intersect.
+    """
+    n = len(prepared)
+    if hints is not None:
+        boxes = []
+        for p, T in zip(prepared, hints, strict=True):
+            w = transform_points(np.asarray(T, dtype=np.float64), p.points[0])
+            g = 2.0 * p.voxels_mm[0]
+            boxes.append((w.min(0) - g, w.max(0) + g))
+        return [
+            (i, j) for i in range(n) for j in range(i + 1, n)
+            if np.all(boxes[i][0] <= boxes[j][1]) and np.all(boxes[j][0] <= boxes[i][1])
+        ]
+    if n <= max_views_all_pairs:
+        return [(i, j) for i in range(n) for j in range(i + 1, n)]
+    desc = np.array([p.fpfh.mean(0) for p in prepared])
+    _, nb = cKDTree(desc).query(desc, k=min(9, n))
+    return sorted({(min(i, int(j)), max(i, int(j))) for i in range(n) for j in nb[i, 1:]})
+
+
+def _probe(p: PreparedView, m: int = 300) -> np.ndarray:
+    pts = p.points[-1]
+    return pts[:: max(1, pts.shape[0] // m)]
+
+
+def _overlapping(prepared, T, members, dist) -> list[tuple[int, int]]:
+    """Pairs among ``members`` whose fine probes lie on each other at poses T."""
+    trees = {k: cKDTree(prepared[k].points[-1]) for k in members}
+    out = []
+    for a, i in enumerate(members):
+        for j in members[a + 1:]:
+            fr = 0.0
+            for s, t in ((i, j), (j, i)):
+                D = invert_rigid(T[t]) @ T[s]
+                d, _ = trees[t].query(transform_points(D, _probe(prepared[s])), k=1,
+                                      distance_upper_bound=dist)
+                fr = max(fr, float(np.isfinite(d).mean()))
+            if fr >= 0.05:
+                out.append((i, j))
+    return out
+
+
+def solve_multiview(
+    n_views: int,
+    pair_results: list[PairResult],
+    prepared: list[PreparedView],
+    params: RegistrationParams | None = None,
+    hints: list[np.ndarray] | None = None,
+    progress: ProgressFn | None = None,
+) -> MultiViewResult:
+    """Poses of all views from the pair results (module docstring, step 4).
+
+    Args:
+        n_views: number of views (``prepared`` has one entry per view).
+        pair_results: results with ``i``, ``j`` set (any order).
+        hints: per view (4, 4) ``T_world_view`` hints; the world is then the hints'.
+    """
+    prm = params or RegistrationParams()
+    if len(prepared) != n_views:
+        raise ParameterError("prepared must have one entry per view")
+    t0 = time.perf_counter()
+    warnings: list[str] = []
+    cands = []
+    for pr in pair_results:
+        if not (0 <= pr.i < n_views and 0 <= pr.j < n_views) or pr.i == pr.j:
+            raise ParameterError(f"pair result with bad indices ({pr.i}, {pr.j})")
+        for h_idx, h in enumerate(pr.alternatives):
+            if h.overlap < prm.min_overlap:
+                continue
+            if pr.i < pr.j:
+                cands.append((h.overlap, pr.i, pr.j, h_idx, h.T_a_b, h.information))
+            else:  # store as (j, i): invert the transform, move the information
+                Ti = invert_rigid(h.T_a_b)
+                Ad = _adjoint(h.T_a_b)
+                cands.append((h.overlap, pr.j, pr.i, h_idx, Ti, Ad.T @ h.information @ Ad))
+    v0 = max(p.voxels_mm[0] for p in prepared)
+    vf = max(p.voxels_mm[-1] for p in prepared)
+    sel = select_edges(n_views, cands, [_probe(p) for p in prepared], 2.0 * v0)
+    labels = sel.component
+    comps = [c for c in np.unique(labels) if c >= 0]
+    if not comps:
+        raise RegistrationError("no pair of views has a verified overlap: nothing registers")
+    sizes = {c: int(np.sum(labels == c)) for c in comps}
+    main = max(comps, key=lambda c: (sizes[c], -int(np.flatnonzero(labels == c)[0])))
+    members = [int(k) for k in np.flatnonzero(labels == main)]
+    ref = members[0]
+    base = np.asarray(hints[ref], dtype=np.float64) if hints is not None else np.eye(4)
+    inv_root_ref = invert_rigid(sel.T_root_view[ref])
+    T = [base @ inv_root_ref @ sel.T_root_view[k] if k in members else np.eye(4)
+         for k in range(n_views)]
+    edges = [e for e in sel.edges if labels[e.i] == main]
+    t1 = time.perf_counter()
+    if prm.pose_graph and len(members) > 2:
+        T = optimise_pose_graph(T, edges, ref, 2.0 * v0)
+    report_progress(progress, 0.2, "pose graph optimised")
+    t2 = time.perf_counter()
+    reasons = {k: "no verified overlap with the registered views" for k in range(n_views)
+               if k not in members}
+    jr = None
+    pts = [p.points[-1] for p in prepared]
+    nrm = [p.normals[-1] for p in prepared]
+    bnd = [p.boundary for p in prepared]
+    for _ in range(2):
+        pairs = _overlapping(prepared, T, members, 2.0 * vf)
+        if prm.joint_iterations > 0 and pairs:
+            # pass 1 on every pair that touches; pass 2 only on pairs whose verified
+            # overlap is real (thin overlaps are silhouettes and grazing data)
+            jr = joint_refine(pts, nrm, T, pairs, ref, v0, 1.5 * vf,
+                              max(prm.joint_iterations // 2, 1), prm.robust_kernel,
+                              prm.joint_samples_per_view, None, prm.seed, bnd)
+            strong = [(s.i, s.j) for s in jr.pairs if s.overlap >= prm.joint_min_overlap]
+            if strong:
+                jr = joint_refine(pts, nrm, list(jr.T_world_view), strong, ref, 3.0 * vf,
+                                  1.5 * vf, prm.joint_iterations, prm.robust_kernel,
+                                  prm.joint_samples_per_view, None, prm.seed, bnd)
+            T = list(jr.T_world_view)
+        low = [k for k in members if jr is not None and k != ref
+               and jr.view_fitness[k] < prm.fail_fitness]
+        if not low:
+            break
+        for k in low:
+            reasons[k] = f"fitness {jr.view_fitness[k]:.3f} < {prm.fail_fitness} after refinement"
+            members.remove(k)
+    report_progress(progress, 1.0, "joint refinement done")
+    t3 = time.perf_counter()
+    views_out = []
+    for k in range(n_views):
+        failed = k in reasons
+        if failed:
+            warnings.append(f"view {prepared[k].name!r} failed: {reasons[k]}")
+        fit = float(jr.view_fitness[k]) if jr is not None and not failed else 0.0
+        rmse = float(jr.view_rmse_mm[k]) if jr is not None and not failed else float("inf")
+        views_out.append(ViewRegistration(
+            prepared[k].name, T[k] if not failed else np.eye(4),
+            bool(not failed and (jr is None or jr.converged or fit > prm.fail_fitness)),
+            fit, rmse, failed, reasons.get(k, ""),
+        ))
+    pairs_out = _pair_report(pair_results, jr, T, reasons)
+    timings = {"graph_s": t1 - t0, "pose_graph_s": t2 - t1, "joint_s": t3 - t2}
+    return MultiViewResult(tuple(views_out), tuple(pairs_out), ref, tuple(warnings), timings,
+                           (v0, vf))
+
+
+def _adjoint(T: np.ndarray) -> np.ndarray:
+    """Adjoint of a rigid motion for (omega, v) twists: moves an information matrix."""
+    R, t = T[:3, :3], T[:3, 3]
+    tx = np.array([[0.0, -t[2], t[1]], [t[2], 0.0, -t[0]], [-t[1], t[0], 0.0]])
+    A = np.zeros((6, 6))
+    A[:3, :3] = R
+    A[3:, 3:] = R
+    A[3:, :3] = tx @ R
+    return A
+
+
+def _pair_report(pair_results, jr, T, reasons) -> list[PairRegistration]:
+    out: dict[tuple[int, int], PairRegistration] = {}
+    if jr is not None:
+        for s in jr.pairs:
+            if s.i in reasons or s.j in reasons:
+                continue
+            out[(s.i, s.j)] = PairRegistration(
+                s.i, s.j, s.overlap, s.residual_mm, s.overlap, True,
+                invert_rigid(T[s.i]) @ T[s.j])
+    for pr in pair_results:
+        i, j = min(pr.i, pr.j), max(pr.i, pr.j)
+        if (i, j) in out:
+            continue
+        T_ij = pr.T_a_b if pr.i == i else invert_rigid(pr.T_a_b)
+        out[(i, j)] = PairRegistration(i, j, pr.overlap, pr.inlier_rmse_mm, pr.fitness, False, T_ij)
+    return [out[k] for k in sorted(out)]
+
+
+def register_views(
+    views: list[View],
+    params: RegistrationParams | None = None,
+    progress: ProgressFn | None = None,
+) -> MultiViewResult:
+    """All views into one frame: the steps of the module docstring chained.
+
+    Raises:
+        ParameterError: fewer than two views, or a view too small to register.
+        RegistrationError: no pair of views overlaps at all.
+    """
+    prm = params or RegistrationParams()
+    if len(views) < 2:
+        raise ParameterError(f"need at least two views to register, got {len(views)}")
+    t0 = time.perf_counter()
+    report_progress(progress, 0.0, "choosing voxel sizes")
+    coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points)
+    prepared = []
+    for k, v in enumerate(views):
+        prepared.append(prepare_view(v, coarse, fine, prm.n_levels))
+        report_progress(progress, 0.15 * (k + 1) / len(views), f"prepared view {v.name!r}")
+    t1 = time.perf_counter()
+    hints = None
+    if prm.use_hints == "auto" and all(v.T_world_view_hint is not None for v in views):
+        hints = [np.asarray(v.T_world_view_hint, dtype=np.float64) for v in views]
+    pairs = candidate_pairs(prepared, hints, prm.max_views_all_pairs)
+    results = []
+    for n, (i, j) in enumerate(pairs):
+        T0 = invert_rigid(hints[i]) @ hints[j] if hints is not None else None
+        results.append(register_pair(
+            prepared[i], prepared[j], T0, i=i, j=j, method=prm.method,
+            kernel=prm.robust_kernel, finest_level=max(prm.n_levels - 2, 0),
+            n_samples=prm.ransac_samples, top_k=prm.ransac_top_k, use_fgr=prm.use_fgr,
+            keep=prm.hypotheses_kept, min_overlap=prm.min_overlap, seed=prm.seed + n,
+        ))
+        report_progress(progress, 0.15 + 0.6 * (n + 1) / len(pairs),
+                        f"registered pair {i}-{j} ({n + 1}/{len(pairs)})")
+    t2 = time.perf_counter()
+
+    def sub_progress(f: float, msg: str) -> bool | None:
+        report_progress(progress, 0.75 + 0.25 * f, msg)
+        return None
+
+    res = solve_multiview(len(views), results, prepared, prm, hints, sub_progress)
+    timings = {"prepare_s": t1 - t0, "pairs_s": t2 - t1, **res.timings,
+               "total_s": time.perf_counter() - t0}
+    return MultiViewResult(res.views, res.pairs, res.reference, res.warnings, timings,
+                           res.voxels_mm)
+
+
+def merge_views(
+    views: list[View], result: MultiViewResult
+) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """Registered views in the world frame, failed views left out.
+
+    Returns (points (N, 3) float64, normals (N, 3) or None when any kept view has
+    none, view_index (N,) int32 index of the input view of each point).
+    """
+    if len(views) != len(result.views):
+        raise ParameterError("result does not belong to these views")
+    keep = [k for k, r in enumerate(result.views) if not r.failed]
+    if not keep:
+        raise RegistrationError("every view failed: nothing to merge")
+    pts = [transform_points(result.views[k].T_world_view, views[k].points) for k in keep]
+    idx = [np.full(len(views[k]), k, dtype=np.int32) for k in keep]
+    if all(views[k].normals is not None for k in keep):
+        nrm = np.vstack([views[k].normals @ result.views[k].T_world_view[:3, :3].T for k in keep])
+    else:
+        nrm = None
+    return np.vstack(pts), nrm, np.concatenate(idx)

@@ -1,0 +1,123 @@
+"""Result types of the multi-view registration (frozen dataclasses, JSON via ``to_dict``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True, eq=False)
+class ViewRegistration:
+    """One view's outcome.
+
+    Attributes:
+        name: the view's name.
+        T_world_view: (4, 4) float64 pose, mm (identity for the reference view unless
+            the poses come from hints).
+        converged: the joint refinement converged and the view is registered.
+        fitness: share of the view's points lying on some other registered view.
+        inlier_rmse_mm: RMS point-to-plane distance of those points.
+        failed: the view did not register and is left out of the merge.
+        reason: why it failed ("" otherwise).
+    """
+
+    name: str
+    T_world_view: np.ndarray
+    converged: bool
+    fitness: float
+    inlier_rmse_mm: float
+    failed: bool
+    reason: str = ""
+
+    def to_dict(self) -> dict:
+        return {
+            "name": self.name,
+            "T_world_view": np.asarray(self.T_world_view).tolist(),
+            "converged": self.converged,
+            "fitness": _num(self.fitness),
+            "inlier_rmse_mm": _num(self.inlier_rmse_mm),
+            "failed": self.failed,
+            "reason": self.reason,
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class PairRegistration:
+    """One pair at the final poses.
+
+    Attributes:
+        i, j: view indices (i < j).
+        overlap: larger of the two inlier shares (of i on j, of j on i).
+        residual_mm: RMS point-to-plane distance of the inliers.
+        fitness: share of j's points with an inlier on i.
+        used: the pair took part in the final (joint) solution.
+        T_i_j: (4, 4) relative pose at the final poses, maps j into i.
+        confidence: :class:`.confidence.Confidence` as a dict, or None.
+    """
+
+    i: int
+    j: int
+    overlap: float
+    residual_mm: float
+    fitness: float
+    used: bool
+    T_i_j: np.ndarray
+    confidence: dict | None = None
+
+    def to_dict(self) -> dict:
+        return {
+            "i": self.i,
+            "j": self.j,
+            "overlap": _num(self.overlap),
+            "residual_mm": _num(self.residual_mm),
+            "fitness": _num(self.fitness),
+            "used": self.used,
+            "T_i_j": np.asarray(self.T_i_j).tolist(),
+            "confidence": self.confidence,
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class MultiViewResult:
+    """Registration of all views into one frame.
+
+    Attributes:
+        views: per input view, in input order.
+        pairs: the pairs tried or used.
+        reference: index of the reference view (its frame is the world unless hints).
+        warnings: human-readable notes (failed views, weak geometry, ...).
+        timings: wall seconds per step.
+        voxels_mm: (coarse, fine) voxel edges used.
+    """
+
+    views: tuple[ViewRegistration, ...]
+    pairs: tuple[PairRegistration, ...]
+    reference: int
+    warnings: tuple[str, ...] = ()
+    timings: dict[str, float] = field(default_factory=dict)
+    voxels_mm: tuple[float, float] = (0.0, 0.0)
+
+    @property
+    def T_world_view(self) -> list[np.ndarray]:
+        return [v.T_world_view for v in self.views]
+
+    @property
+    def failed(self) -> list[int]:
+        return [k for k, v in enumerate(self.views) if v.failed]
+
+    def to_dict(self) -> dict:
+        return {
+            "views": [v.to_dict() for v in self.views],
+            "pairs": [p.to_dict() for p in self.pairs],
+            "reference": self.reference,
+            "warnings": list(self.warnings),
+            "timings": dict(self.timings),
+            "voxels_mm": list(self.voxels_mm),
+        }
+
+
+def _num(x: float) -> float | None:
+    """JSON-safe float (inf / nan become None)."""
+    x = float(x)
+    return x if np.isfinite(x) else None
