@@ -21,8 +21,9 @@ Model (what a phase-shift / time-of-flight TLS does, simplified):
    given range in mm) instead of the Gaussian noise, flagged in ``outlier_mask``;
 5. points are kept in scan order (row-major over the grid) with ``row``/``col``, then
    expressed in the view's own frame: a seeded random rigid frame (rotation uniform on
-   SO(3); translation of the order of the object size) or the scanner
-   frame (origin at the station, axes of the world).
+   SO(3); origin at the scanner, as a real scanner's own frame has it, or with
+   ``scanner_at_origin=False`` a random translation of the order of the object size) or
+   the scanner frame (origin at the station, axes of the world).
 
 Rotation sampling: a normalised 4-D Gaussian quaternion (Muller 1959), uniform on SO(3).
 
@@ -210,6 +211,7 @@ def simulate_scans(
     outlier_fraction: float = 0.01,
     seed: int = 0,
     random_frames: bool = True,
+    scanner_at_origin: bool = True,
     max_range_mm: float | None = None,
     max_incidence_deg: float = 85.0,
     outlier_range_mm: tuple[float, float] | None = None,
@@ -234,6 +236,8 @@ def simulate_scans(
             ``round(fraction * N)``).
         seed: seeds noise, outliers and frames.
         random_frames: random view frames (True) or scanner frames (False).
+        scanner_at_origin: with random frames, keep the scanner at the origin of its
+            view frame (True: a real scanner's frame) or move it randomly (False).
         max_range_mm: drop returns farther than this.
         max_incidence_deg: drop grazing returns (angle between ray and normal).
         outlier_range_mm: (lo, hi) outlier displacement range; default (5 sigma, 50
@@ -311,7 +315,8 @@ def simulate_scans(
         p_world = station + r[:, None] * d
         if random_frames:
             R = random_rotation(rng)
-            trans = station + rng.uniform(-0.5, 0.5, 3) * extent
+            offset = rng.uniform(-0.5, 0.5, 3) * extent
+            trans = station + (0.0 if scanner_at_origin else offset)
         else:
             R, trans = np.eye(3), station.copy()
         T_wv = np.eye(4)
