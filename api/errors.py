@@ -20,7 +20,8 @@ ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
     code: {"model": ErrorPublic, "description": desc} for code, desc in {
         400: "malformed request", 401: "missing or invalid API key",
         404: "not found (or another tenant's)", 409: "conflicts with the current state",
-        413: "too large", 415: "unsupported scan format", 422: "invalid input",
+        411: "Content-Length required", 413: "too large", 415: "unsupported scan format",
+        422: "invalid input",
     }.items()}
 
 

@@ -2,7 +2,8 @@
 
 The stream starts with ``event: job`` (the whole job), then sends ``status``,
 ``stage`` and ``progress`` events as they happen, and ends with ``event: end`` (the
-final job) when the job reaches a terminal state. Changes are read from the
+final job) when the job reaches a terminal state, or with ``event: timeout`` after
+``?wait=`` seconds (reconnect to continue). Changes are read from the
 database; a Redis notification (production) only wakes the stream up early, the
 embedded profile polls every ``POLL_S``.
 """
@@ -12,9 +13,9 @@ from __future__ import annotations
 import asyncio
 import json
 import time
-from typing import Any
+from typing import Annotated, Any
 
-from fastapi import APIRouter, Request
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import StreamingResponse
 from sqlalchemy import select
 from sqlalchemy.orm import selectinload
@@ -120,8 +121,10 @@ class _Wakeup:
             response_class=StreamingResponse,
             responses={200: {"content": {"text/event-stream": {}},
                              "description": "job, status, stage, progress, end events"}})
-async def events(job_id: str, request: Request, tenant: TenantDep,
-                 settings: SettingsDep) -> StreamingResponse:
+async def events(job_id: str, request: Request, tenant: TenantDep, settings: SettingsDep,
+                 wait: Annotated[float, Query(ge=0.5, le=3600, description=(
+                     "close the stream after this many seconds (event: timeout); "
+                     "reconnect to continue"))] = 3600.0) -> StreamingResponse:
     first = await run_in_threadpool(_snapshot, settings, tenant, job_id)
     if first is None:
         raise NotFound(f"job {job_id} not found")
@@ -133,8 +136,11 @@ async def events(job_id: str, request: Request, tenant: TenantDep,
             prev = first
             yield _sse("job", prev, f"{prev['run']}-0")
             n = 0
-            last_sent = time.monotonic()
+            last_sent = started = time.monotonic()
             while prev["status"] not in TERMINAL:
+                if time.monotonic() - started > wait:
+                    yield _sse("timeout", {"status": prev["status"]})
+                    return
                 await wake.wait(POLL_S)
                 if await request.is_disconnected():
                     return

@@ -62,8 +62,11 @@ def get(upload_id: str, tenant: TenantDep, settings: SettingsDep, storage: Stora
 
 
 @router.head("/{upload_id}", summary="How much arrived (Upload-Offset header)",
-             responses={200: {"headers": {"Upload-Offset": {
-                 "description": "bytes stored", "schema": {"type": "integer"}}}}})
+             response_class=Response,
+             responses={200: {"description": "no body", "headers": {
+                 "Upload-Offset": {"description": "bytes stored", "schema": {"type": "integer"}},
+                 "Upload-Length": {"description": "declared size",
+                                   "schema": {"type": "integer"}}}}})
 def head(upload_id: str, tenant: TenantDep, settings: SettingsDep) -> Response:
     with session_scope(str(settings.database_url)) as s:
         up = _get(s, tenant, upload_id)

@@ -171,6 +171,16 @@ def test_event_stream(live: str, settings: Settings) -> None:
     assert r.status_code == 404
 
 
+def test_event_stream_times_out(client: Any, key: str) -> None:
+    jid = client.post("/v1/jobs", headers=auth(key),
+                      files=[("files", ("a.ply", ply_bytes(10)))]).json()["id"]
+    t0 = time.monotonic()
+    r = client.get(f"/v1/jobs/{jid}/events", headers=auth(key), params={"wait": 0.5})
+    assert r.status_code == 200 and time.monotonic() - t0 < 10
+    names = [ln[7:] for ln in r.text.splitlines() if ln.startswith("event: ")]
+    assert names == ["job", "timeout"]
+
+
 @pytest.mark.parametrize("header, size, expect", [
     (None, 100, None), ("bytes=0-9", 100, (0, 9)), ("bytes=90-", 100, (90, 99)),
     ("bytes=-5", 100, (95, 99)), ("bytes=-500", 100, (0, 99)), ("bytes=50-1000", 100, (50, 99)),
