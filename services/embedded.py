@@ -33,7 +33,18 @@ def start_worker(settings: Settings, concurrency: int = 2,
     e.update(settings_env(settings))
     repo = str(Path(__file__).resolve().parents[1])
     e["PYTHONPATH"] = repo + (os.pathsep + e["PYTHONPATH"] if e.get("PYTHONPATH") else "")
-    return subprocess.Popen(worker_command(concurrency), env=e, start_new_session=True)
+    return subprocess.Popen(worker_command(concurrency), env=e, start_new_session=True,
+                            preexec_fn=_die_with_parent)
+
+
+def _die_with_parent() -> None:
+    """Linux: the worker gets SIGTERM if the process that started it dies."""
+    try:
+        import ctypes
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
 
 
 def settings_env(settings: Settings) -> dict[str, str]:

@@ -92,6 +92,15 @@ def s3_endpoint(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
         yield url
 
 
+@pytest.fixture(scope="session")
+def propeller_scans(tmp_path_factory: pytest.TempPathFactory) -> list[Path]:
+    """Five simulated scanner stations round a propeller, 10 000 points each (PLY)."""
+    from hullscan.samples import simulate_sample
+
+    out = tmp_path_factory.mktemp("propeller")
+    return simulate_sample("propeller", out, n_views=5, points_per_view=10_000, seed=0)
+
+
 FAST = dict(lease_s=8.0, heartbeat_s=1.0, reconcile_interval_s=1.0, requeue_after_s=120.0,
             progress_interval_s=0.2, webhook_backoff_s=0.2, webhook_timeout_s=5.0)
 

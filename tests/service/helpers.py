@@ -169,8 +169,10 @@ def wait_http(url: str, proc: Proc | None = None, timeout: float = 60.0) -> None
 @contextlib.contextmanager
 def moto_server(log: Path) -> Iterator[str]:
     port = free_port()
+    # parts of 64 KiB (real S3: 5 MiB) so that small test scans arrive in several chunks
+    env = {**os.environ, "S3_UPLOAD_PART_MIN_SIZE": str(64 << 10)}
     p = Proc([str(Path(PY).parent / "moto_server"), "-H", "127.0.0.1", "-p", str(port)],
-             dict(os.environ), log)
+             env, log)
     try:
         wait_http(f"http://127.0.0.1:{port}/", p)
         yield f"http://127.0.0.1:{port}"

@@ -1,0 +1,142 @@
+"""End to end through HTTP, in both profiles: simulated propeller scans uploaded in
+chunks, the job run by real worker processes, results checked against recon_core.
+
+The job runs up to the last stage the pipeline implements today
+(:func:`implemented_stages`); the STEP and report checks run once the export and
+report stages exist.
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from services.storage import get_storage
+
+from .helpers import auth, upload, wait_job
+from .stack import Stack
+from .test_runner import compare_ingest, direct_run, implemented_stages
+
+pytestmark = [pytest.mark.service, pytest.mark.slow]
+
+VOLATILE = {"created", "created_at", "job_id", "run_id", "timings", "seconds", "elapsed_s",
+            "duration_s", "path", "paths", "source", "workspace", "library_versions",
+            "versions", "finished", "started"}
+
+
+def _numbers(obj: Any, path: str = "") -> dict[str, Any]:
+    """Flatten a report to {path: leaf}, leaving out what differs between runs."""
+    out: dict[str, Any] = {}
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            if k not in VOLATILE:
+                out.update(_numbers(v, f"{path}.{k}"))
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            out.update(_numbers(v, f"{path}[{i}]"))
+    else:
+        out[path] = obj
+    return out
+
+
+def check_step_opens(data: bytes, tmp: Path) -> int:
+    """Read a STEP file with OpenCASCADE; returns the number of faces."""
+    from OCP.IFSelect import IFSelect_RetDone
+    from OCP.STEPControl import STEPControl_Reader
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+
+    p = tmp / "downloaded.step"
+    p.write_bytes(data)
+    reader = STEPControl_Reader()
+    assert reader.ReadFile(str(p)) == IFSelect_RetDone
+    assert reader.TransferRoots() > 0
+    shape = reader.OneShape()
+    n, ex = 0, TopExp_Explorer(shape, TopAbs_FACE)
+    while ex.More():
+        n += 1
+        ex.Next()
+    return n
+
+
+def _events(client: httpx.Client, key: str, jid: str, out: list[str]) -> None:
+    with client.stream("GET", f"/v1/jobs/{jid}/events", headers=auth(key),
+                       timeout=600) as r:
+        for line in r.iter_lines():
+            if line.startswith("event: "):
+                out.append(line[7:])
+                if line == "event: end":
+                    return
+
+
+@pytest.mark.parametrize("profile", ["embedded", "production"])
+def test_end_to_end(profile: str, tmp_path: Path, request: Any,
+                    propeller_scans: list[Path]) -> None:
+    kw: dict[str, Any] = {}
+    if profile == "production":
+        kw = dict(pg=request.getfixturevalue("pg_url"), redis=request.getfixturevalue(
+            "redis_url"), s3=request.getfixturevalue("s3_endpoint"),
+            s3_chunk_min_bytes=64 << 10)
+    stages = implemented_stages()
+    params = {"until": stages[-1], "object": {"kind": "propeller"}}
+    with Stack(tmp_path, profile, concurrency=2 if profile == "embedded" else 1,
+               **kw) as st:
+        c, key = st.client, st.key
+        ups = [upload(c, key, f.read_bytes(), f.name, chunk=100 << 10) for f in propeller_scans]
+        assert all(u["status"] == "complete" for u in ups)
+        r = c.post("/v1/jobs", headers={**auth(key), "Idempotency-Key": "e2e-1"}, json={
+            "inputs": [{"upload_id": u["id"]} for u in ups], "params": params})
+        assert r.status_code == 202, r.text
+        jid = r.json()["id"]
+        events: list[str] = []
+        reader = threading.Thread(target=_events, args=(c, key, jid, events), daemon=True)
+        reader.start()
+        try:
+            j = wait_job(c, key, jid, timeout=900)
+        except AssertionError:
+            raise AssertionError(st.logs_tail()) from None
+        assert j["status"] == "succeeded", (j, st.logs_tail())
+        reader.join(30)
+        assert events[0] == "job" and events[-1] == "end" and "stage" in events, events
+        assert [s["name"] for s in j["stages"] if s["status"] == "succeeded"] == stages
+        names = {a["name"] for a in j["artifacts"]}
+        for a in j["artifacts"]:  # every artifact downloads, byte for byte what was listed
+            r = c.get(a["url"], headers=auth(key))
+            assert r.status_code == 200 and len(r.content) == a["size"], a
+            assert r.headers["etag"] == f'"{a["sha256"]}"'
+        direct = direct_run(propeller_scans, params, tmp_path / "direct")
+        if "export" in stages:
+            r = c.get(f"/v1/jobs/{jid}/artifacts/surface.step", headers=auth(key))
+            assert r.status_code == 200 and r.headers["content-type"] == "model/step"
+            assert check_step_opens(r.content, tmp_path) > 0
+            assert {"surface.igs", "surface.3dm"} <= names
+        if "report" in stages:
+            rep = c.get(f"/v1/jobs/{jid}/report", headers=auth(key)).json()
+            from .test_report_schema import validate_report
+
+            validate_report(rep)
+            ref = json.loads((direct / "report.json").read_text())
+            a, b = _numbers(rep), _numbers(ref)
+            assert a.keys() == b.keys()
+            for k in a:
+                if isinstance(a[k], float) and isinstance(b[k], float):
+                    assert a[k] == pytest.approx(b[k], rel=1e-6, abs=1e-9), k
+                else:
+                    assert a[k] == b[k], k
+        # the workspace equals recon_core's own run on the same files
+        root = tmp_path / "service-ws"
+        storage = get_storage(st.settings)
+        for o in storage.list(f"jobs/{jid}"):
+            dst = root / o.key.split("/", 2)[2]
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            storage.get_file(o.key, dst)
+        compare_ingest(root, direct)
+        # the same request again is the same job
+        r = c.post("/v1/jobs", headers={**auth(key), "Idempotency-Key": "e2e-1"}, json={
+            "inputs": [{"upload_id": u["id"]} for u in ups], "params": params})
+        assert r.status_code == 202 and r.json()["id"] == jid

@@ -1,0 +1,124 @@
+"""The worker's step runner in this process (no Celery): the real core's stages run
+step by step, as workers would run them, over local storage and over S3."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from sqlalchemy import select
+
+from services.db import session_scope
+from services.models import Job, StageRun, Step
+from services.settings import Settings
+from services.storage import get_storage
+
+from .conftest import make_settings
+from .helpers import auth, upload
+
+
+def implemented_stages() -> list[str]:
+    """The pipeline's stages that exist today, in order (stop at the first missing)."""
+    from recon_core.pipeline import STAGES, stage_phases
+
+    out = []
+    for s in STAGES:
+        try:
+            stage_phases(s)
+        except KeyError:
+            break
+        out.append(s)
+    return out
+
+
+def drain(settings: Settings, worker: str = "inproc", limit: int = 500) -> list[tuple[str, str]]:
+    """Run queued steps (oldest first) until none is left; returns (stage, kind) run."""
+    from worker.runner import run_step
+
+    done = []
+    for _ in range(limit):
+        with session_scope(str(settings.database_url)) as s:
+            row = s.execute(select(Step.id, Step.kind, Step.stage).join(
+                Job, Job.id == Step.job_id).where(Step.status == "queued",
+                                                  Job.run == Step.run).order_by(Step.id)).first()
+        if row is None:
+            return done
+        sid, kind, stage = row
+        run_step(settings, sid, worker, "unit" if kind == "unit" else "stage")
+        done.append((stage, kind))
+    raise AssertionError("steps never ran out")
+
+
+def direct_run(files: list[Path], params: dict[str, Any], out: Path) -> Path:
+    """The same job through recon_core directly (what `hullscan run` does)."""
+    from recon_core.params import PipelineParams
+    from recon_core.pipeline import STAGES, Workspace, run_stage
+
+    p = PipelineParams.model_validate(params)
+    ws = Workspace(out)
+    for f in files:
+        ws.add_input(f.name, f, copy=True)
+    for stage in STAGES[:STAGES.index(p.until) + 1]:
+        run_stage(ws, stage, p)
+    return out
+
+
+def compare_ingest(service_root: Path, direct_root: Path) -> None:
+    a = json.loads((service_root / "work/ingest/views.json").read_text())
+    b = json.loads((direct_root / "work/ingest/views.json").read_text())
+    assert a == b and len(a) == 5
+    for e in a:
+        x = np.load(service_root / e["file"])
+        y = np.load(direct_root / e["file"])
+        np.testing.assert_array_equal(x["points"], y["points"])
+
+
+@pytest.mark.parametrize("backend", ["local", "s3"])
+def test_runner_matches_a_direct_run(backend: str, tmp_path: Path, request: Any,
+                                     propeller_scans: list[Path]) -> None:
+    from fastapi.testclient import TestClient
+
+    from api.main import create_app
+    from services.keys import create_key
+
+    if backend == "s3":
+        st = make_settings(tmp_path, storage="s3", s3_endpoint_url=request.getfixturevalue(
+            "s3_endpoint"), s3_bucket=f"runner-{tmp_path.name[-8:].lower()}",
+            s3_access_key_id="t", s3_secret_access_key="t")
+    else:
+        st = make_settings(tmp_path)
+    until = implemented_stages()[-1]
+    params = {"until": until}
+    with TestClient(create_app(st)) as c:
+        key = create_key("acme", settings=st)
+        ups = [upload(c, key, f.read_bytes(), f.name, chunk=150_000) for f in propeller_scans]
+        jid = c.post("/v1/jobs", headers=auth(key), json={
+            "inputs": [{"upload_id": u["id"]} for u in ups], "params": params}).json()["id"]
+        ran = drain(st)
+        j = c.get(f"/v1/jobs/{jid}", headers=auth(key)).json()
+    assert j["status"] == "succeeded", j
+    assert ("ingest", "unit") in ran and ran.count(("ingest", "unit")) == 5
+    assert j["progress"] == 1.0
+    stages = {s["name"]: s for s in j["stages"]}
+    assert all(stages[s]["status"] == "succeeded" and stages[s]["seconds"] is not None
+               for s in implemented_stages())
+    with session_scope(str(st.database_url)) as s:
+        assert {st_.name for st_ in s.scalars(select(StageRun).where(
+            StageRun.status == "succeeded"))} == set(implemented_stages())
+    # the workspace the service built equals the one recon_core builds directly
+    direct = direct_run(propeller_scans, params, tmp_path / "direct")
+    if backend == "local":
+        root = Path(str(st.storage_root)) / "jobs" / jid
+    else:
+        root = tmp_path / "downloaded"
+        storage = get_storage(st)
+        for o in storage.list(f"jobs/{jid}"):
+            dst = root / o.key.split("/", 2)[2]
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            storage.get_file(o.key, dst)
+    compare_ingest(root, direct)
+    for stage in implemented_stages():
+        assert (root / f"work/{stage}/DONE.json").exists()
