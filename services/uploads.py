@@ -46,7 +46,10 @@ def display_name(filename: str | None) -> str:
     """The client's file name as a label: last path component, no control characters."""
     name = (filename or "").replace("\\", "/").split("/")[-1]
     name = "".join(c for c in name if unicodedata.category(c)[0] != "C").strip()
-    return name[:255] or "scan"
+    if len(name) > 255:  # shorten the stem, keep the extension
+        suffix = Path(name).suffix[:16]
+        name = name[:255 - len(suffix)] + suffix
+    return name or "scan"
 
 
 def scan_ext(filename: str | None) -> str:
