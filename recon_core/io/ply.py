@@ -139,66 +139,73 @@ def _read_binary(u8: np.ndarray, header: PlyHeader, vertex: PlyElement, roles: d
 def _cast_vertices(
     u8: np.ndarray, vertex: PlyElement, roles: dict, offset: int, factor: float
 ) -> dict:
-    """Cast the vertex block to float64 with one pass over the mapped bytes.
+    """Cast the vertex block to float64 straight from the mapped bytes.
 
-    When all properties share one type, the (N, P) record matrix is cast at once
-    (the one ``astype(float64)`` that cannot be avoided) and points / normals are
-    column views of that block; otherwise each field is cast on its own.
+    Each output is written once, C-contiguous, by one cast from a strided view of
+    the file (the one ``astype(float64)`` that cannot be avoided; no intermediate
+    copy). We do not hand out column views of a shared (N, P) float64 block although
+    that cast is ~2x faster: strided points cost Open3D's ``Vector3dVector`` 6x more
+    (140 ms instead of 24 ms per 1 M points), paid by every later stage.
+    When every property has the same type, the finiteness check is one reduction
+    over the mapped (N, P) matrix.
     """
     n = vertex.count
     rec = vertex.record_dtype()
     names = [p.name for p in vertex.props]
     types = {p.dtype for p in vertex.props}
     out: dict = {}
-    if len(types) == 1:
+    homogeneous = len(types) == 1
+    if homogeneous:
         (t,) = types
         mat = np.ndarray(
             (n, len(names)), dtype=t, buffer=u8, offset=offset, strides=(rec.itemsize, t.itemsize)
         )
-        block = np.empty((n, len(names)), dtype=np.float64)
-        if factor == 1.0:
-            np.copyto(block, mat)
-        else:
-            scale = np.ones(len(names))
-            scale[[names.index(c) for c in "xyz"]] = factor
-            np.multiply(mat, scale, out=block)
-        finite = t.kind != "f" or bool(np.isfinite(np.add.reduce(mat, axis=None)))
-        del mat
 
-        def cols(trio):
-            idx = [names.index(c) for c in trio]
-            if idx == list(range(idx[0], idx[0] + 3)):
-                return block[:, idx[0] : idx[0] + 3]
-            return block[:, idx]
+        def trio(names3, scale):
+            idx = [names.index(c) for c in names3]
+            src = (
+                mat[:, idx[0] : idx[0] + 3]
+                if idx == list(range(idx[0], idx[0] + 3))
+                else mat[:, idx]
+            )
+            dst = np.empty((n, 3))
+            if scale == 1.0:
+                np.copyto(dst, src)
+            else:
+                np.multiply(src, scale, out=dst)
+            return dst
 
-        out["points"] = cols(roles["points"])
-        if "normals" in roles:
-            out["normals"] = cols(roles["normals"])
-        if "intensity" in roles:
-            out["intensity"] = block[:, names.index(roles["intensity"])].copy()
-        for key in ("row", "col"):
-            if key in roles:
-                out[key] = block[:, names.index(roles[key])].astype(np.int32)
-        out["extra"] = {e: block[:, names.index(e)].copy() for e in roles["extra"]}
-        out["_finite"] = finite
-        return out
-    arr = np.ndarray((n,), dtype=rec, buffer=u8, offset=offset)
-    points = np.empty((n, 3))
-    for j, c in enumerate("xyz"):
-        np.multiply(arr[c], factor, out=points[:, j], casting="unsafe")
-    out["points"] = points
+        def column(name):
+            return mat[:, names.index(name)]
+    else:
+        arr = np.ndarray((n,), dtype=rec, buffer=u8, offset=offset)
+
+        def trio(names3, scale):
+            dst = np.empty((n, 3))
+            for j, c in enumerate(names3):
+                np.multiply(arr[c], scale, out=dst[:, j], casting="unsafe")
+            return dst
+
+        def column(name):
+            return arr[name]
+
+    out["points"] = trio(roles["points"], factor)
     if "normals" in roles:
-        normals = np.empty((n, 3))
-        for j, c in enumerate(roles["normals"]):
-            normals[:, j] = arr[c]
-        out["normals"] = normals
+        out["normals"] = trio(roles["normals"], 1.0)
     if "intensity" in roles:
-        out["intensity"] = arr[roles["intensity"]].astype(np.float64)
+        out["intensity"] = column(roles["intensity"]).astype(np.float64)
     for key in ("row", "col"):
         if key in roles:
-            out[key] = arr[roles[key]].astype(np.int32)
-    out["extra"] = {e: arr[e].astype(arr[e].dtype.newbyteorder("=")) for e in roles["extra"]}
-    del arr
+            out[key] = column(roles[key]).astype(np.int32)
+    out["extra"] = {}
+    for e in roles["extra"]:
+        c = column(e)
+        out["extra"][e] = c.astype(c.dtype.newbyteorder("="))
+    if homogeneous:
+        out["_finite"] = t.kind != "f" or bool(np.isfinite(np.add.reduce(mat, axis=None)))
+        del mat
+    else:
+        del arr
     return out
 
 
@@ -292,9 +299,9 @@ def _read_ascii(u8: np.ndarray, header: PlyHeader, vertex: PlyElement, roles: di
 def _ascii_columns(block: np.ndarray, vertex: PlyElement, roles: dict) -> dict:
     names = [p.name for p in vertex.props]
     ix = [names.index(c) for c in roles["points"]]
-    out: dict = {"points": block[:, ix]}
+    out: dict = {"points": np.ascontiguousarray(block[:, ix])}  # fancy indexing gives F order
     if "normals" in roles:
-        out["normals"] = block[:, [names.index(c) for c in roles["normals"]]]
+        out["normals"] = np.ascontiguousarray(block[:, [names.index(c) for c in roles["normals"]]])
     if "intensity" in roles:
         out["intensity"] = block[:, names.index(roles["intensity"])].copy()
     for key in ("row", "col"):

@@ -130,11 +130,13 @@ def read_text(buf: memoryview, path: Path, name: str, factor: float, meta: dict)
     names = _column_names(header, table, path)
     ignored = [n for n in names if n not in ("x", "y", "z", "nx", "ny", "nz", "intensity")]
     idx = {n: i for i, n in enumerate(names)}
-    points = table[:, [idx["x"], idx["y"], idx["z"]]]
+    points = np.ascontiguousarray(
+        table[:, [idx["x"], idx["y"], idx["z"]]]
+    )  # fancy indexing: F order
     if factor != 1.0:
         points *= factor
     normals = (
-        table[:, [idx["nx"], idx["ny"], idx["nz"]]]
+        np.ascontiguousarray(table[:, [idx["nx"], idx["ny"], idx["nz"]]])
         if all(k in idx for k in ("nx", "ny", "nz"))
         else None
     )

@@ -51,6 +51,7 @@ def test_binary_ply_round_trip(tmp_path, order, ptype, mixed):
     np.testing.assert_array_equal(v.normals, nrm.astype(cast).astype(np.float64))
     np.testing.assert_array_equal(v.intensity, inten.astype(cast).astype(np.float64))
     assert v.points.dtype == np.float64 and v.meta["format"] == "ply"
+    assert v.points.flags.c_contiguous and v.normals.flags.c_contiguous
     if mixed:
         np.testing.assert_array_equal(v.meta["scalars"]["red"], np.arange(len(pts)) % 256)
     info = probe_scan(f)

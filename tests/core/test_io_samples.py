@@ -93,6 +93,7 @@ def test_samples_load_or_fail_cleanly(shared_data):
             failures.append((path.name, got, expected))
         v = views[0]
         assert v.points.dtype == np.float64 and v.points.shape == (expected, 3)
+        assert v.points.flags.c_contiguous and (v.normals is None or v.normals.flags.c_contiguous)
         assert np.isfinite(v.points).all()
         assert v.name == path.name and v.source == str(path)
         info = probe_scan(path)

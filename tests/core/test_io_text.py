@@ -30,6 +30,7 @@ def test_xyz_plain(tmp_path, cloud):
     (v,) = read_scan(write(tmp_path / "a.xyz", _rows(pts).encode()))
     np.testing.assert_allclose(v.points, pts, rtol=1e-9)
     assert v.normals is None and v.intensity is None and v.meta["unit"] == "mm"
+    assert v.points.flags.c_contiguous
     assert probe_scan(tmp_path / "a.xyz").n_points == 300
 
 
@@ -94,3 +95,19 @@ def test_text_errors(tmp_path, text, match):
     with pytest.raises(ScanReadError, match=match) as err:
         read_scan(f)
     assert err.value.path == str(f)
+
+
+def test_gzip_text_and_pcd(tmp_path, cloud, shared_data):
+    import gzip
+
+    pts = cloud[0]
+    (v,) = read_scan(write(tmp_path / "a.xyz.gz", gzip.compress(_rows(pts).encode())))
+    np.testing.assert_allclose(v.points, pts, rtol=1e-9)
+    assert v.meta["gzip"] and v.meta["format"] == "text"
+    assert probe_scan(tmp_path / "a.xyz.gz").n_points == 300
+    raw = (shared_data / "pcd_samples" / "milk_color.pcd").read_bytes()
+    (g,) = read_scan(write(tmp_path / "m.pcd.gz", gzip.compress(raw)))
+    (p,) = read_scan(shared_data / "pcd_samples" / "milk_color.pcd")
+    np.testing.assert_array_equal(g.points, p.points)
+    with pytest.raises(ScanReadError, match="corrupt gzip"):
+        read_scan(write(tmp_path / "bad.xyz.gz", gzip.compress(_rows(pts).encode())[:-20]))
