@@ -95,16 +95,13 @@ def gunzip(path: Path) -> bytes:
 
 
 @contextmanager
-def byte_source(path: Path, gz: bool) -> Iterator[memoryview]:
-    """The file's bytes as a read-only buffer: a memory map, or the gunzipped payload.
+def byte_source(path: Path) -> Iterator[memoryview]:
+    """The file's bytes as a read-only memory map (gzip payloads are read by ``gunzip``).
 
     Mapping avoids the copy that ``read()`` makes into a fresh buffer: the binary
     readers cast straight from the page cache into their float64 outputs. Arrays
     built on this buffer must be copied before the context exits.
     """
-    if gz:
-        yield memoryview(gunzip(path))
-        return
     try:
         f = open(path, "rb")
     except OSError as exc:

@@ -211,6 +211,10 @@ def walk_binary_element(
     total = buf_u8.size
     head = before + csize  # bytes needed to read the count
 
+    uniform = _uniform_records(buf_u8, start, elem.count, before, lp.count_dtype, isize, after)
+    if uniform is not None:  # every list the same length (triangle meshes): one gather
+        return uniform
+
     def step(lo: int, hi: int) -> np.ndarray:
         # a record at p needs head bytes to read its count; one that cannot is marked
         # as running past the end
@@ -233,4 +237,26 @@ def walk_binary_element(
         )
     if end > total:
         raise PlyFormatError(f"element {elem.name!r}: truncated, the last record runs past the end")
+    return end, starts
+
+
+def _uniform_records(u8, start, count, before, count_dtype, isize, after):
+    """(end, starts) if all ``count`` records have the first record's list length."""
+    total = u8.size
+    head = before + count_dtype.itemsize
+    if start + head > total:
+        return None
+    c0 = int(np.frombuffer(u8, dtype=count_dtype, count=1, offset=start + before)[0])
+    if c0 < 0:
+        return None
+    stride = head + c0 * isize + after
+    end = start + count * stride
+    if end > total:
+        return None
+    starts = start + stride * np.arange(count, dtype=np.int64)
+    pos = starts + before
+    raw = u8[pos[:, None] + np.arange(count_dtype.itemsize)]
+    counts = raw.copy().view(count_dtype).reshape(-1)
+    if not (counts == c0).all():
+        return None
     return end, starts

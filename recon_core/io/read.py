@@ -79,7 +79,7 @@ def read_scan(
 
             views = read_e57(p, base, unit)
         else:
-            with byte_source(p, gz=False) as buf:
+            with byte_source(p) as buf:
                 views = _read_buffer(fmt, buf, p, base, unit, gz=False)
     if max_points is not None:
         views = [cap_points(v, max_points, oversize) for v in views]

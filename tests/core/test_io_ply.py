@@ -134,6 +134,29 @@ def test_binary_range_grid(tmp_path):
     )
     with pytest.raises(ScanReadError, match="truncated"):
         read_scan(write(tmp_path / "bad.ply", bad))
+    fewer = ply_bytes(
+        [h.replace("element face 3", "element face 2") for h in head],
+        pts.tobytes() + bytes(grid) + faces.tobytes(),
+    )
+    with pytest.raises(ScanReadError, match="13 bytes after the last declared element"):
+        read_scan(write(tmp_path / "fewer.ply", fewer))
+
+
+def test_mesh_ply_with_mixed_faces_reads_vertices(tmp_path):
+    """Faces are skipped (uniform lists in one gather, mixed ones by the orbit walk)."""
+    pts = np.random.default_rng(6).random((50, 3)).astype("<f4")
+    tri = np.zeros(4, dtype=[("n", "u1"), ("v", "<i4", 3)])
+    tri["n"], tri["v"] = 3, 1
+    quad = np.zeros(2, dtype=[("n", "u1"), ("v", "<i4", 4)])
+    quad["n"], quad["v"] = 4, 2
+    head = ["format binary_little_endian 1.0", "element vertex 50"]
+    head += [f"property float {c}" for c in "xyz"]
+    head += ["element face 6", "property list uchar int vertex_indices"]
+    body = pts.tobytes() + tri.tobytes() + quad.tobytes()
+    (v,) = read_scan(write(tmp_path / "mixed.ply", ply_bytes(head, body)))
+    np.testing.assert_array_equal(v.points, pts.astype(np.float64))
+    with pytest.raises(ScanReadError, match="truncated"):
+        read_scan(write(tmp_path / "mixed_short.ply", ply_bytes(head, body[:-1])))
 
 
 def test_nan_points_dropped_with_row_col_kept(tmp_path):
