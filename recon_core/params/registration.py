@@ -18,11 +18,15 @@ class RegistrationParams(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     coarse_points: int = Field(
-        2500, ge=300, le=50_000,
+        2500,
+        ge=300,
+        le=50_000,
         description="points per view on the coarse (global matching) level; sets the coarse voxel",
     )
     fine_points: int = Field(
-        30_000, ge=1000, le=2_000_000,
+        30_000,
+        ge=1000,
+        le=2_000_000,
         description="points per view on the finest level; sets the fine voxel (>= 1.5 spacings)",
     )
     n_levels: int = Field(3, ge=2, le=6, description="voxel pyramid levels, coarse to fine")
@@ -36,29 +40,44 @@ class RegistrationParams(BaseModel):
     ransac_samples: int = Field(
         50_000, ge=100, le=2_000_000, description="RANSAC triplets at most (adaptive stop)"
     )
-    ransac_top_k: int = Field(6, ge=1, le=50, description="distinct RANSAC hypotheses verified per pair")
+    ransac_top_k: int = Field(
+        6, ge=1, le=50, description="distinct RANSAC hypotheses verified per pair"
+    )
     use_fgr: bool = Field(True, description="add a Fast Global Registration hypothesis per pair")
     hypotheses_kept: int = Field(
         2, ge=1, le=10, description="hypotheses carried down the pyramid and offered to the graph"
     )
     min_overlap: float = Field(
-        0.15, ge=0.0, le=1.0,
+        0.15,
+        ge=0.0,
+        le=1.0,
         description="verified overlap (inlier share of the smaller view) for a pair to be trusted",
     )
     use_hints: Literal["auto", "never"] = Field(
         "auto", description="auto: start from the views' pose hints when every view has one"
     )
-    pose_graph: bool = Field(True, description="optimise a pose graph (line process) before the joint step")
-    joint_iterations: int = Field(12, ge=0, le=100, description="Gauss-Newton steps of the joint refinement")
+    pose_graph: bool = Field(
+        True, description="optimise a pose graph (line process) before the joint step"
+    )
+    joint_iterations: int = Field(
+        12, ge=0, le=100, description="Gauss-Newton steps of the joint refinement"
+    )
     joint_samples_per_view: int = Field(
-        8000, ge=200, le=1_000_000, description="source points per view and pair direction in the joint step"
+        8000,
+        ge=200,
+        le=1_000_000,
+        description="source points per view and pair direction in the joint step",
     )
     joint_min_overlap: float = Field(
-        0.1, ge=0.0, le=1.0,
+        0.1,
+        ge=0.0,
+        le=1.0,
         description="overlap a pair needs to enter the final joint refinement",
     )
     fail_fitness: float = Field(
-        0.05, ge=0.0, le=1.0,
+        0.05,
+        ge=0.0,
+        le=1.0,
         description="a view whose share of points lying on other views ends below this is failed",
     )
     max_views_all_pairs: int = Field(

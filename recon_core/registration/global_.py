@@ -192,3 +192,59 @@ def fgr_hypothesis(
     if not np.all(np.isfinite(T)) or abs(np.linalg.det(T[:3, :3]) - 1.0) > 1e-6:
         return None
     return T
+
+
+def pca_hypotheses(pa: np.ndarray, pb: np.ndarray, n_roll: int = 12) -> list[np.ndarray]:
+    """Principal-axes hypotheses ``T_a_b`` for surfaces without distinctive features.
+
+    FPFH describes local curvature; on a smooth hull it is nearly the same everywhere
+    (2 % correct matches on the simulated Wigley hull, against 6-37 % on the bunny) and
+    RANSAC then returns twins. The principal axes of the two views' points (eigenvectors
+    of their covariance) are a global, feature-free cue: for each choice of the primary
+    axis (largest or smallest variance) and its sign, the rotation that aligns b's axis
+    with a's, followed by ``n_roll`` turns about it, with the centroids matched
+    (2 x 2 x n_roll hypotheses). Coarse ICP of :mod:`.pairwise` takes the hypotheses
+    that land within its basin the rest of the way; the others are dropped by the
+    verification.
+    """
+    def frame(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        m = p.mean(axis=0)
+        _, v = np.linalg.eigh(np.cov((p - m).T))
+        return m, v  # columns by ascending variance
+
+    ma, va = frame(pa)
+    mb, vb = frame(pb)
+    out = []
+    for ax in (2, 0):
+        ua = va[:, ax]
+        for sign in (1.0, -1.0):
+            ub = sign * vb[:, ax]
+            R0 = _align(ub, ua)
+            for k in range(n_roll):
+                R = _axis_angle(ua, 2.0 * np.pi * k / n_roll) @ R0
+                T = np.eye(4)
+                T[:3, :3] = R
+                T[:3, 3] = ma - R @ mb
+                out.append(T)
+    return out
+
+
+def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
+    a = axis / np.linalg.norm(axis)
+    K = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * K + (1.0 - np.cos(angle)) * K @ K
+
+
+def _align(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """The smallest rotation taking unit vector u onto unit vector v."""
+    c = float(np.clip(u @ v, -1.0, 1.0))
+    w = np.cross(u, v)
+    s = float(np.linalg.norm(w))
+    if s < 1e-12:
+        if c > 0:
+            return np.eye(3)
+        perp = np.cross(u, [1.0, 0.0, 0.0])
+        if np.linalg.norm(perp) < 1e-6:
+            perp = np.cross(u, [0.0, 1.0, 0.0])
+        return _axis_angle(perp, np.pi)
+    return _axis_angle(w / s, float(np.arctan2(s, c)))

@@ -90,6 +90,35 @@ def _tree_path(adj: dict[int, list[tuple[int, int]]], a: int, b: int) -> list[in
     return path
 
 
+def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0):
+    """The candidate that joins comp(i0) and comp(j0) in the best-supported placement.
+
+    All candidates between the two components are grouped by the relative placement
+    they imply (agreement within ``tol_mm`` on j0's probes); the placement with the
+    largest summed overlap wins, and its best candidate becomes the tree edge. A single
+    strong twin then loses to several consistent weaker pairs.
+    """
+    ca, cb = comp[i0], comp[j0]
+    group = []
+    for c in cands:
+        _, i, j, h, T, _ = c
+        if (i, j) in done or (i, j, h) in banned:
+            continue
+        if {comp[i], comp[j]} != {ca, cb}:
+            continue
+        M = pose[i] @ T @ invert_rigid(pose[j])  # maps comp(j)'s root frame into comp(i)'s
+        if comp[i] == cb:
+            M = invert_rigid(M)
+        group.append((c, M))
+    ref_pts = probes[j0] @ pose[j0][:3, :3].T + pose[j0][:3, 3]
+    best, best_score = group[0][0], -1.0
+    for c, M in group:
+        score = sum(c2[0] for c2, M2 in group if _disagreement(M, M2, ref_pts) < tol_mm)
+        if score > best_score + 1e-12:
+            best, best_score = c, score
+    return best
+
+
 def _greedy(n, cands, probes, tol_mm, banned):
     comp = list(range(n))
     members = {k: [k] for k in range(n)}
@@ -105,6 +134,7 @@ def _greedy(n, cands, probes, tol_mm, banned):
         if (i, j) in done or (i, j, h) in banned:
             continue
         if comp[i] != comp[j]:
+            ov, i, j, h, T, info = _vote(cands, comp, pose, probes, tol_mm, banned, done, i, j)
             ci, cj = comp[i], comp[j]
             M = pose[i] @ T @ invert_rigid(pose[j])
             for k in members[cj]:
@@ -135,6 +165,7 @@ def select_edges(
     probes: list[np.ndarray],
     tol_mm: float,
     rounds: int = 4,
+    banned: set[tuple[int, int, int]] | None = None,
 ) -> GraphSelection:
     """Consistent spanning forest and loop closures, see the module docstring.
 
@@ -146,7 +177,7 @@ def select_edges(
         tol_mm: a loop closure is consistent when it moves the probes less than this.
     """
     cands = sorted(candidates, key=lambda c: -c[0])
-    banned: set[tuple[int, int, int]] = set()
+    banned = set() if banned is None else set(banned)
     for _ in range(rounds):
         comp, pose, edges, rejected, adj, tree_ids, loops, ends = _greedy(
             n_views, cands, probes, tol_mm, banned
@@ -171,3 +202,80 @@ def select_edges(
     return GraphSelection(
         tuple(edges), tuple(rejected), labels, tuple(pose), tuple(sorted(banned))
     )
+
+
+def _split(sel: GraphSelection, e: Edge) -> set[int]:
+    """Views on j's side of tree edge e (the tree without e)."""
+    adj: dict[int, list[int]] = {}
+    for f in sel.edges:
+        if f.tree and f is not e:
+            adj.setdefault(f.i, []).append(f.j)
+            adj.setdefault(f.j, []).append(f.i)
+    side, q = {e.j}, deque([e.j])
+    while q:
+        u = q.popleft()
+        for v in adj.get(u, []):
+            if v not in side:
+                side.add(v)
+                q.append(v)
+    return side
+
+
+def search_configurations(
+    n_views: int,
+    candidates: list[tuple[float, int, int, int, np.ndarray, np.ndarray]],
+    probes: list[np.ndarray],
+    tol_mm: float,
+    support,
+    max_rounds: int = 4,
+    exhaustive_up_to: int = 7,
+) -> tuple[GraphSelection, float]:
+    """The cycle-consistent selection with the largest *support*; see below.
+
+    A symmetric object admits several cycle-consistent configurations: on the Wigley
+    hull the views of one side can all be placed, consistently, on the other side
+    turned by 180 degrees (their pair overlaps are real, their cycles close). The data
+    then tells them apart only by how much of each view the others explain: placed
+    right, the keel view is covered on both sides; placed as twins, half of it is
+    covered by nothing. ``support(selection) -> float`` scores a selection (the sum
+    over views of the share of their points lying on another view of the same
+    component); views left out score nothing.
+
+    The search (a local search over placements): a move picks a set B of views,
+    forbids every candidate joining B to the other views in their current relative
+    placement, and rebuilds greedily, so that B is placed anew by other hypotheses.
+    The sets B are the sides of every tree edge and, up to ``exhaustive_up_to`` views,
+    every proper subset not holding view 0 (2^(n-1) - 1 moves: the views of one side of
+    a hull hang on several tree edges, no single split moves them together). The best
+    move is kept while it raises the support by more than 2 %.
+    """
+    best = select_edges(n_views, candidates, probes, tol_mm)
+    best_s = float(support(best))
+    banned: set[tuple[int, int, int]] = set(best.banned)
+    subsets: list[set[int]] = []
+    if n_views <= exhaustive_up_to:
+        for mask in range(1, 2 ** (n_views - 1)):
+            subsets.append({k + 1 for k in range(n_views - 1) if mask >> k & 1})
+    for _ in range(max_rounds):
+        moves = [_split(best, e) for e in best.edges if e.tree] + subsets
+        round_best = None
+        for side in moves:
+            forbid = set()
+            for _ov, i, j, h, T, _info in candidates:
+                if (i in side) == (j in side):
+                    continue
+                if best.component[i] != best.component[j] or best.component[i] < 0:
+                    continue
+                if _disagreement(best.T_root_view[i] @ T, best.T_root_view[j], probes[j]) < tol_mm:
+                    forbid.add((i, j, h))
+            if not forbid:
+                continue
+            sel = select_edges(n_views, candidates, probes, tol_mm, banned=banned | forbid)
+            s = float(support(sel))
+            if s > best_s * 1.02 + 1e-9 and (round_best is None or s > round_best[0]):
+                round_best = (s, sel, forbid)
+        if round_best is None:
+            break
+        best_s, best, forbid = round_best
+        banned |= forbid
+    return best, best_s

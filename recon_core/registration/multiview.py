@@ -28,7 +28,7 @@ from ..errors import ParameterError, RegistrationError
 from ..params.registration import RegistrationParams
 from ..types import ProgressFn, View, invert_rigid, report_progress, transform_points
 from .features import PreparedView, choose_voxel_sizes, prepare_view
-from .graph import select_edges
+from .graph import GraphSelection, search_configurations
 from .joint import joint_refine
 from .pairwise import PairResult, register_pair
 from .posegraph import optimise_pose_graph
@@ -67,6 +67,43 @@ def candidate_pairs(
 def _probe(p: PreparedView, m: int = 300) -> np.ndarray:
     pts = p.points[-1]
     return pts[:: max(1, pts.shape[0] // m)]
+
+
+class _Support:
+    """Support of a graph selection: sum over views of the share of their probe points
+    that lie on another view of their component (plane distance < v0 / 2, normals within
+    60 degrees), see :func:`.graph.search_configurations`."""
+
+    def __init__(self, prepared: list[PreparedView], v0: float) -> None:
+        self.p = prepared
+        self.v0 = v0
+        self.trees = [cKDTree(p.points[-1]) for p in prepared]
+        self.probe_idx = [np.arange(0, p.points[-1].shape[0], max(1, p.points[-1].shape[0] // 300))
+                          for p in prepared]
+
+    def __call__(self, sel: GraphSelection) -> float:
+        total = 0.0
+        for k, pk in enumerate(self.p):
+            c = sel.component[k]
+            if c < 0:
+                continue
+            ii = self.probe_idx[k]
+            pts, nrm = pk.points[-1][ii], pk.normals[-1][ii]
+            on = np.zeros(ii.size, dtype=bool)
+            for m in np.flatnonzero(sel.component == c):
+                if m == k:
+                    continue
+                D = invert_rigid(sel.T_root_view[m]) @ sel.T_root_view[k]
+                q = pts @ D[:3, :3].T + D[:3, 3]
+                d, idx = self.trees[m].query(q, k=1, distance_upper_bound=2.0 * self.v0)
+                ok = np.isfinite(d)
+                pm, nm = self.p[m].points[-1], self.p[m].normals[-1]
+                j = idx[ok]
+                good = (np.abs(np.sum((q[ok] - pm[j]) * nm[j], 1)) < 0.5 * self.v0) & (
+                    np.abs(np.sum((nrm[ok] @ D[:3, :3].T) * nm[j], 1)) > 0.5)
+                on[np.flatnonzero(ok)[good]] = True
+            total += float(on.mean())
+        return total
 
 
 def _overlapping(prepared, T, members, dist) -> list[tuple[int, int]]:
@@ -121,7 +158,9 @@ def solve_multiview(
                 cands.append((h.overlap, pr.j, pr.i, h_idx, Ti, Ad.T @ h.information @ Ad))
     v0 = max(p.voxels_mm[0] for p in prepared)
     vf = max(p.voxels_mm[-1] for p in prepared)
-    sel = select_edges(n_views, cands, [_probe(p) for p in prepared], 2.0 * v0)
+    probes = [_probe(p) for p in prepared]
+    support = _Support(prepared, v0)
+    sel, _ = search_configurations(n_views, cands, probes, 2.0 * v0, support)
     labels = sel.component
     comps = [c for c in np.unique(labels) if c >= 0]
     if not comps:

@@ -31,7 +31,13 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from .features import PreparedView
-from .global_ import feature_correspondences, fgr_hypothesis, ransac_hypotheses
+from .global_ import (
+    feature_correspondences,
+    fgr_hypothesis,
+    pca_hypotheses,
+    ransac_hypotheses,
+)
+from .icp import icp_point_to_plane
 from .svd_icp import icp_point_to_point
 
 _reg = o3d.pipelines.registration
@@ -135,16 +141,21 @@ def icp_refine(
     kernel: str = "tukey",
     scale_mm: float | None = None,
     max_iter: int = 30,
+    tree: cKDTree | None = None,
 ) -> np.ndarray:
     """One ICP run of b onto a from ``T_a_b``; returns the refined ``T_a_b``.
 
-    ``method``: "point_to_plane" (Open3D, robust kernel), "generalized" (Open3D GICP),
-    "point_to_point" (ours, :func:`.svd_icp.icp_point_to_point`).
+    ``method``: "point_to_plane" (ours, damped and robust, :mod:`.icp`),
+    "open3d_point_to_plane" (Open3D with a robust kernel), "generalized" (Open3D GICP),
+    "point_to_point" (ours, the paper's :func:`.svd_icp.icp_point_to_point`).
     """
     if method == "point_to_point":
         return icp_point_to_point(pb, pa, T_a_b, max_dist_mm, max_iter, 1e-7).T_target_source
-    crit = _reg.ICPConvergenceCriteria(1e-7, 1e-7, max_iter)
     if method == "point_to_plane":
+        return icp_point_to_plane(pa, na, pb, T_a_b, max_dist_mm, max_iter, kernel, scale_mm,
+                                  1e-3, tree)
+    crit = _reg.ICPConvergenceCriteria(1e-7, 1e-7, max_iter)
+    if method == "open3d_point_to_plane":
         est = _reg.TransformationEstimationPointToPlane(
             _kernel(kernel, scale_mm if scale_mm else max_dist_mm / 3.0)
         )
@@ -221,7 +232,8 @@ def _dedup(scored: list, pts: np.ndarray, tol_mm: float) -> list:
     return out
 
 
-def _hypotheses(a: PreparedView, b: PreparedView, n_samples: int, top_k: int, use_fgr: bool, seed: int):
+def _hypotheses(a: PreparedView, b: PreparedView, n_samples: int, top_k: int, use_fgr: bool,
+                use_pca: bool, seed: int) -> list[tuple[np.ndarray, str]]:
     v = a.voxels_mm[0]
     corr, mutual = feature_correspondences(a.fpfh, b.fpfh)
     hyps = [
@@ -236,7 +248,24 @@ def _hypotheses(a: PreparedView, b: PreparedView, n_samples: int, top_k: int, us
         )
         if T is not None:
             hyps.append((T, "fgr"))
+    if use_pca:
+        hyps += [(T, "pca") for T in pca_hypotheses(a.points[0], b.points[0])]
     return hyps
+
+
+def _screen(a: PreparedView, b: PreparedView, hyps, tree_a: cKDTree, n_best: int):
+    """Short ICP on a thinned source for every hypothesis; the n_best by inlier share."""
+    v = max(a.voxels_mm[0], b.voxels_mm[0])
+    pb = b.points[0]
+    sub = pb[:: max(1, int(np.ceil(pb.shape[0] / 600)))]
+    scored = []
+    for T, origin in hyps:
+        T2 = icp_point_to_plane(a.points[0], a.normals[0], sub, T, 2.0 * v, 6, "tukey", None,
+                                1e-3, tree_a)
+        d, _ = tree_a.query(sub @ T2[:3, :3].T + T2[:3, 3], k=1, distance_upper_bound=v)
+        scored.append((float(np.isfinite(d).mean()), T2, origin))
+    scored.sort(key=lambda s: -s[0])
+    return [(T, o) for _, T, o in scored[:n_best]]
 
 
 def register_pair(
@@ -252,6 +281,8 @@ def register_pair(
     n_samples: int = 20000,
     top_k: int = 6,
     use_fgr: bool = True,
+    use_pca: bool = True,
+    screen: int = 8,
     keep: int = 2,
     min_overlap: float = 0.1,
     seed: int = 0,
@@ -264,6 +295,8 @@ def register_pair(
         finest_level: the last pyramid level used (default: the finest). The
             multi-view solver stops pairs at the middle level and refines jointly.
         top_k: RANSAC hypotheses kept; keep: hypotheses carried below the coarse level.
+        use_fgr, use_pca: add the FGR and the principal-axes hypotheses.
+        screen: hypotheses left after the short-ICP screening (all if fewer).
         min_overlap: below this verified overlap the pair does not converge.
     """
     if a.n_levels != b.n_levels:
@@ -274,8 +307,10 @@ def register_pair(
     if T_init is not None:
         hyps = [(np.asarray(T_init, dtype=np.float64), "init")]
     else:
-        hyps = _hypotheses(a, b, n_samples, top_k, use_fgr, seed)
+        hyps = _hypotheses(a, b, n_samples, top_k, use_fgr, use_pca, seed)
     n_tried = len(hyps)
+    if len(hyps) > screen:
+        hyps = _screen(a, b, hyps, cKDTree(a.points[0]), screen)
     if not hyps:
         return PairResult(i, j, np.eye(4), False, 0.0, float("inf"), 0.0, np.zeros((6, 6)),
                           0, (), 0, "no feature hypotheses")
@@ -291,7 +326,7 @@ def register_pair(
         scored = []
         for T, origin in hyps:
             T2 = icp_refine(pa, na, pb_icp, None, T, max_d, method,
-                            kernel if lvl else "none", scale, 30 if lvl else 15)
+                            kernel, scale, 30 if lvl else 15, tree_a)
             fit, ov, rmse, info = evaluate(pa, na, pb, nb, T2, max(1.5 * v, 3.0 * noise),
                                            tree_a, tree_b, max(v / 4.0, 3.0 * noise))
             scored.append((ov, fit, rmse, info, T2, origin))
