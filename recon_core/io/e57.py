@@ -71,7 +71,8 @@ def read_e57(path: Path, name: str, unit: str | None) -> list[View]:
     e57, libe57 = open_e57(path)
     try:
         return _read_all(e57, libe57, path, name, unit)
-    except libe57.E57Exception as exc:
+    # libE57 errors, and what pybind11 maps C++ exceptions to
+    except (libe57.E57Exception, RuntimeError, ValueError, IndexError, TypeError) as exc:
         raise fail(path, f"libE57: {first_line(exc)}") from None
     finally:
         e57.close()

@@ -185,7 +185,7 @@ def _probe_e57(p: Path) -> ScanInfo:
             counts.append(n)
             normals.append(all(f in names for f in NORMALS))
             structured.append("rowIndex" in names and "columnIndex" in names)
-    except libe57.E57Exception as exc:
+    except (libe57.E57Exception, RuntimeError, ValueError, IndexError, TypeError) as exc:
         raise fail(p, f"libE57: {first_line(exc)}") from None
     finally:
         e57.close()

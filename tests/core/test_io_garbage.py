@@ -14,6 +14,9 @@ from recon_core.errors import ScanReadError
 from recon_core.io import probe_scan, read_scan
 from tests.core.test_io_support import e57_logical, e57_physical, e57_xml, ply_bytes, write
 
+# a hang is a failure: every test here must finish well within a minute
+pytestmark = pytest.mark.timeout(60)
+
 EXTS = [
     ".ply",
     ".pcd",
@@ -69,7 +72,6 @@ def test_unknown_formats(tmp_path):
     _expect_error(write(tmp_path / "a.las.gz", gzip.compress(b"LASF" + bytes(500))), "gzip")
 
 
-@pytest.mark.timeout(120)
 @pytest.mark.parametrize("ext", EXTS)
 def test_random_bytes(tmp_path, ext):
     rng = np.random.default_rng(zlib.crc32(ext.encode()))
@@ -83,7 +85,6 @@ def test_random_bytes(tmp_path, ext):
             probe_scan(f)
 
 
-@pytest.mark.timeout(120)
 @pytest.mark.parametrize("magic", MAGICS, ids=lambda m: m[:8].decode("latin1"))
 def test_magic_then_garbage(tmp_path, magic):
     rng = np.random.default_rng(len(magic))
@@ -117,7 +118,6 @@ def _valid_files(shared, tmp_path):
     ]
 
 
-@pytest.mark.timeout(300)
 def test_truncated_copies(shared_data, tmp_path):
     for src in _valid_files(shared_data, tmp_path):
         data = src.read_bytes()
@@ -293,7 +293,6 @@ def _e57_with_xml_edit(data: bytes, old: bytes, new: bytes) -> bytes:
     return e57_physical(bytes(logical))
 
 
-@pytest.mark.timeout(120)
 def test_e57_corruptions_with_valid_checksums(shared_data, tmp_path):
     """Corrupt files whose page CRCs are repaired, so libE57 parses the damage."""
     src = shared_data / "e57_samples" / "libE57Format-test-data" / "reference" / "bunnyInt32.e57"
