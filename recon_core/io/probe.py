@@ -26,7 +26,8 @@ class ScanInfo:
 
     Attributes:
         format: "ply" | "pcd" | "text" | "las" | "laz" | "e57".
-        n_points: declared points over all scans (before dropping NaN / invalid ones).
+        n_points: declared points over all scans (before dropping NaN / invalid ones);
+            for text files without a PTS count line, the number of data lines.
         n_scans: number of scans (Views) the file gives.
         has_normals: per-point normals present.
         structured: scan-line order present (range grid, row/col, organised PCD,
