@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from math import factorial
+from typing import Literal, overload
 
 import numpy as np
 
@@ -33,7 +34,7 @@ from ..errors import ParameterError
 
 #: order -> number of derivative rows returned: S | S_u, S_v | S_uu, S_uv, S_vv
 N_OUT = {0: 1, 1: 3, 2: 6}
-_CHUNK = 16384
+_CHUNK = 4096
 
 
 def _span_taylor(degree: int, knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -76,6 +77,9 @@ class PatchEvaluator:
     dim: int  # 3, or 4 for rational (homogeneous)
     shift: np.ndarray
     domain: tuple[tuple[float, float], tuple[float, float]]
+    #: (3, n_cells) bounds on the cell of max |S'|, |S''|, |S'''| (all partials of that
+    #: order, global parameter units), or None for rational patches
+    cell_bounds: np.ndarray | None = None
 
     @classmethod
     def from_surface(cls, surf: SurfaceArrays, shift: np.ndarray | None = None) -> PatchEvaluator:
@@ -110,6 +114,7 @@ class PatchEvaluator:
         P = pts[su[:, None, :, None], sv[None, :, None, :]]  # (Su, Sv, pu+1, pv+1, dim)
         C = np.einsum("xar,ybq,xyrqd->xyabd", Mu, Mv, P)  # (Su, Sv, a, b, dim)
         table = C.transpose(3, 2, 4, 0, 1).reshape(pv + 1, (pu + 1) * dim, -1)
+        bounds = None if dim == 4 else _derivative_bounds(C, hu, hv)
         with np.errstate(divide="ignore"):
             inv_hu = np.where(hu > 0, 1.0 / np.where(hu > 0, hu, 1.0), 0.0)
             inv_hv = np.where(hv > 0, 1.0 / np.where(hv > 0, hv, 1.0), 0.0)
@@ -123,14 +128,32 @@ class PatchEvaluator:
             n_cells_v=len(hv),
             table=np.ascontiguousarray(table),
             dim=dim,
+            cell_bounds=bounds,
             shift=shift,
             domain=surf.domain,
         )
 
-    def evaluate(self, u: np.ndarray, v: np.ndarray, order: int = 2) -> np.ndarray:
+    def cells(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """(N,) cell index of each parameter pair (the knot span pair)."""
+        su = find_spans(self.pu, self.knots_u, u)
+        sv = find_spans(self.pv, self.knots_v, v)
+        return (su - self.pu) * self.n_cells_v + (sv - self.pv)
+
+    @overload
+    def evaluate(
+        self, u: np.ndarray, v: np.ndarray, order: int = ..., return_cells: Literal[False] = ...
+    ) -> np.ndarray: ...
+
+    @overload
+    def evaluate(
+        self, u: np.ndarray, v: np.ndarray, order: int, return_cells: Literal[True]
+    ) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def evaluate(self, u, v, order=2, return_cells=False):
         """(N_OUT[order], 3, N) rows S, S_u, S_v, S_uu, S_uv, S_vv in the shifted frame.
 
-        ``u`` and ``v`` (N,) must lie in the domain (the caller clamps).
+        ``u`` and ``v`` (N,) must lie in the domain (the caller clamps). With
+        ``return_cells`` also the (N,) cell index of every point.
         """
         if order not in N_OUT:
             raise ParameterError(f"derivative order must be 0, 1 or 2, got {order}")
@@ -157,47 +180,87 @@ class PatchEvaluator:
                 out[4] *= iu * iv
                 out[5] *= iv * iv
         if self.dim == 4:
-            return _rational(out, order)
-        return out
+            out = _rational(out, order)
+        return (out, cell) if return_cells else out
 
     def _poly_chunk(
         self, cell: np.ndarray, t: np.ndarray, s: np.ndarray, order: int, out: np.ndarray
     ) -> None:
         """Nested Horner in s then t, with the derivative recurrences (A1.1 extended)."""
         pu, pv, d = self.pu, self.pv, self.dim
-        nv_d = min(order, pv)  # s-derivatives that are not identically zero
         # a[k] = (1/k!) d^k/ds^k of sum_b C[:, b] s^b, shape ((pu+1)*d, n)
-        a = [np.take(self.table[pv], cell, axis=1)]
-        a += [np.zeros_like(a[0]) for _ in range(nv_d)]
-        for b in range(pv - 1, -1, -1):
-            for k in range(nv_d, 0, -1):
-                a[k] *= s
-                a[k] += a[k - 1]
-            a[0] *= s
-            a[0] += np.take(self.table[b], cell, axis=1)
+        a = _horner(
+            [lambda b=b: np.take(self.table[b], cell, axis=1) for b in range(pv + 1)],
+            s,
+            min(order, pv),
+        )
         rows = {0: (0, 1, 3), 1: (2, 4), 2: (5,)}  # s-derivative -> out rows by t-order
         for k_s in range(order + 1):
-            need_t = order - k_s  # t-derivative orders still needed for this s-order
-            targets = rows[k_s][: need_t + 1]
-            if k_s > nv_d:
+            targets = rows[k_s][: order - k_s + 1]
+            if k_s >= len(a):  # identically zero (degree in v too low)
                 for row in targets:
                     out[row] = 0.0
                 continue
             A = a[k_s].reshape(pu + 1, d, -1)
-            nt = min(need_t, pu)
-            r = [A[pu].copy()] + [np.zeros_like(A[0]) for _ in range(nt)]
-            for ai in range(pu - 1, -1, -1):
-                for k in range(nt, 0, -1):
-                    r[k] *= t
-                    r[k] += r[k - 1]
-                r[0] *= t
-                r[0] += A[ai]
-            fac_s = factorial(k_s)
+            r = _horner([A[ai] for ai in range(pu + 1)], t, min(order - k_s, pu))
             for k_t, row in enumerate(targets):
-                if k_t > nt:
+                if k_t >= len(r):
                     out[row] = 0.0
                 else:
-                    np.multiply(r[k_t], float(factorial(k_t) * fac_s), out=out[row])
+                    fac = factorial(k_t) * factorial(k_s)
+                    if fac == 1:
+                        out[row] = r[k_t]
+                    else:
+                        np.multiply(r[k_t], float(fac), out=out[row])
+
+
+def _derivative_bounds(C: np.ndarray, hu: np.ndarray, hv: np.ndarray) -> np.ndarray:
+    """(3, cells): per cell, bounds of max_{i+j=k} |d^k S / du^i dv^j| for k = 1, 2, 3.
+
+    On the cell, t, s in [0, 1], so |sum_ab c_ab d^i/dt^i d^j/ds^j t^a s^b| is at most
+    sum_ab a!/(a-i)! b!/(b-j)! |c_ab|; the chain rule adds (1/h_u)^i (1/h_v)^j.
+    """
+    n_u, n_v, A, B, _ = C.shape
+    norm = np.linalg.norm(C, axis=4)  # (Su, Sv, a, b)
+    iu = np.where(hu > 0, 1.0 / np.where(hu > 0, hu, 1.0), 0.0)
+    iv = np.where(hv > 0, 1.0 / np.where(hv > 0, hv, 1.0), 0.0)
+
+    def falling(n: int, k: int) -> np.ndarray:
+        return np.array([factorial(a) / factorial(a - k) if a >= k else 0.0 for a in range(n)])
+
+    out = np.zeros((3, n_u * n_v))
+    for k in (1, 2, 3):
+        for i in range(k + 1):
+            j = k - i
+            w = falling(A, i)[:, None] * falling(B, j)[None, :]
+            b = np.einsum("xyab,ab->xy", norm, w) * (iu[:, None] ** i) * (iv[None, :] ** j)
+            out[k - 1] = np.maximum(out[k - 1], b.reshape(-1))
+    return out
+
+
+def _horner(coeffs: list, x: np.ndarray, n_ders: int) -> list[np.ndarray]:
+    """p(x) = sum_b c_b x^b and its scaled derivatives p^(k)(x) / k!, k <= n_ders.
+
+    Horner's scheme with the derivative recurrences r_k <- r_k x + r_(k-1); each
+    coefficient is an (..., n) array or a callable returning it (gathered on demand). The
+    derivative accumulators start when they become non-zero (no multiplications by 0).
+    """
+
+    def get(c):
+        return c() if callable(c) else c
+
+    p = len(coeffs) - 1
+    r = [np.array(get(coeffs[p]), copy=True)]
+    for step, b in enumerate(range(p - 1, -1, -1), start=1):
+        for k in range(min(n_ders, step), 0, -1):
+            if k == step:
+                r.append(r[k - 1].copy())
+            else:
+                r[k] *= x
+                r[k] += r[k - 1]
+        r[0] *= x
+        r[0] += get(coeffs[b])
+    return r
 
 
 def _rational(h: np.ndarray, order: int) -> np.ndarray:

@@ -21,12 +21,17 @@ Departures from the book, each for robustness or speed:
   at a boundary whose gradient points out of the domain, that parameter is held
   and a 1-D Newton step is taken along the boundary (so corner and edge foot
   points converge as well); on closed directions (cylinders) the parameter wraps;
-* the stopping test is the book's third criterion, the step length on the
-  surface |du S_u + dv S_v| <= tol_mm. That last step is not re-evaluated: the
-  foot point, S_u and S_v at u + du, v + dv come from the second-order Taylor
-  expansion already at hand (error <= |S'''| |step|^3 / 6, ~1e-13 mm for the
-  default 1e-4 mm step on any surface with feature radii above a millimetre),
-  which saves one full evaluation for nearly every point.
+* the stopping tests. The book's third criterion, the step length on the surface
+  |du S_u + dv S_v| <= tol_mm; and for polynomial patches a bound: per knot cell
+  the third derivatives are bounded from the power-basis coefficients, which bounds
+  how far the foot point after this step can be from the exact one and how far its
+  distance can be off (:func:`_bounded_step_ok`); when that is within ``foot_tol_mm``
+  along the surface and 1e-10 mm in the distance, the step is the last. From a
+  tessellation seed that holds after the first step for nearly every point.
+  The last step is not re-evaluated: the foot point, S_u and S_v at u + du, v + dv
+  come from the second-order Taylor expansion already at hand (its remainder is part
+  of the bound; for the step-length test it is <= |S'''| |step|^3 / 6, ~1e-13 mm
+  for a 1e-4 mm step on surfaces with feature radii above a millimetre).
 
 The signed distance is d = (P - S) . n with n = S_u x S_v / |S_u x S_v| (the
 shells are open: no inside test). For a foot point held on the patch boundary,
@@ -100,6 +105,7 @@ def newton_project(
     tol_mm: float = 1e-4,
     max_iter: int = 20,
     closed: tuple[bool, bool] | None = None,
+    foot_tol_mm: float = 1e-3,
 ) -> NewtonResult:
     """Foot points of ``points`` (N, 3) (shifted frame) on one patch, from seeds ``uv0`` (N, 2)."""
     P = np.ascontiguousarray(points.T, dtype=float)  # (3, N)
@@ -109,9 +115,7 @@ def newton_project(
     u = np.clip(uv0[:, 0].astype(float), u0, u1)
     v = np.clip(uv0[:, 1].astype(float), v0, v1)
 
-    foot = np.zeros((3, n))
-    Su_f = np.zeros((3, n))
-    Sv_f = np.zeros((3, n))
+    foot, Su_f, Sv_f = np.zeros((3, n)), np.zeros((3, n)), np.zeros((3, n))
     converged = np.zeros(n, dtype=bool)
     evaluations = np.zeros(n, dtype=np.int32)
     best_r2 = np.full(n, np.inf)
@@ -119,12 +123,14 @@ def newton_project(
     step_u, step_v = np.zeros(n), np.zeros(n)
     halvings = np.zeros(n, dtype=np.int32)
 
+    m3_near = None if ev.cell_bounds is None else _neighbourhood_max(ev)
+    h_min = (float(1.0 / ev.inv_hu.max()), float(1.0 / ev.inv_hv.max()))
     act = np.arange(n)
     for _ in range(max_iter):
         if act.size == 0:
             break
         ua, va = u[act], v[act]
-        E = ev.evaluate(ua, va, 2)  # S, S_u, S_v, S_uu, S_uv, S_vv
+        E, cells = ev.evaluate(ua, va, 2, return_cells=True)  # S, S_u, S_v, S_uu, S_uv, S_vv
         evaluations[act] += 1
         r = E[0] - (P if act.size == n else P[:, act])
         r2 = np.einsum("ij,ij->j", r, r)
@@ -148,9 +154,11 @@ def newton_project(
             Sv_f[:, w[give_up]] = E[2][:, g_idx]
             ok = ~worse
             act, ua, va, E, r, r2 = act[ok], ua[ok], va[ok], E[:, :, ok], r[:, ok], r2[ok]
+            cells = cells[ok]
         best_r2[act] = r2
 
-        du, dv = _step(E, r, ua, va, (u0, u1, v0, v1), (closed_u, closed_v))
+        du, dv, lam, guu, gvv = _step(E, r, ua, va, (u0, u1, v0, v1), (closed_u, closed_v))
+        raw_u, raw_v = du, dv
         un, vn = ua + du, va + dv
         if closed_u:
             un = u0 + np.mod(un - u0, u1 - u0)
@@ -164,17 +172,22 @@ def newton_project(
             dv = vn - va
         step = E[1] * du + E[2] * dv
         done = np.einsum("ij,ij->j", step, step) <= tol_mm * tol_mm
+        if m3_near is not None:  # a clamped step is no Newton step: no shortcut there
+            inside = (
+                (raw_u >= u0 - ua) & (raw_u <= u1 - ua) & (raw_v >= v0 - va) & (raw_v <= v1 - va)
+            )
+            lam = np.where(inside | (closed_u and closed_v), lam, 0.0)
+            m1 = np.sqrt(np.maximum(guu, gvv))
+            done |= _bounded_step_ok(E, r2, m1, du, dv, lam, m3_near[cells], h_min, foot_tol_mm)
 
         # converged: the last step through the Taylor expansion (see module doc)
-        if np.all(done):
-            d_i, ddu, ddv, Ed, sd = act, du, dv, E, step
+        Tf, Tu, Tv = _taylor(E, step, du, dv)
+        # stored for every active point (points still iterating are overwritten later)
+        if act.size == n and act[-1] == n - 1:  # every point, in order (first iteration)
+            foot, Su_f, Sv_f = Tf, Tu, Tv
         else:
-            d_i, ddu, ddv, Ed, sd = act[done], du[done], dv[done], E[:, :, done], step[:, done]
-        foot[:, d_i] = (
-            Ed[0] + sd + 0.5 * (Ed[3] * ddu**2 + 2.0 * Ed[4] * (ddu * ddv) + Ed[5] * ddv**2)
-        )
-        Su_f[:, d_i] = Ed[1] + Ed[3] * ddu + Ed[4] * ddv
-        Sv_f[:, d_i] = Ed[2] + Ed[4] * ddu + Ed[5] * ddv
+            foot[:, act], Su_f[:, act], Sv_f[:, act] = Tf, Tu, Tv
+        d_i = act[done]
         converged[d_i] = True
 
         go = ~done
@@ -215,6 +228,25 @@ def newton_project(
     )
 
 
+def _taylor(
+    E: np.ndarray, step: np.ndarray, du: np.ndarray, dv: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """S, S_u, S_v at (u + du, v + dv) from the expansion at (u, v): orders 2, 1, 1."""
+    tmp = np.empty_like(step)
+    foot = np.multiply(E[3], 0.5 * du * du)
+    foot += np.multiply(E[4], du * dv, out=tmp)
+    foot += np.multiply(E[5], 0.5 * dv * dv, out=tmp)
+    foot += step
+    foot += E[0]
+    su = np.multiply(E[3], du)
+    su += np.multiply(E[4], dv, out=tmp)
+    su += E[1]
+    sv = np.multiply(E[4], du)
+    sv += np.multiply(E[5], dv, out=tmp)
+    sv += E[2]
+    return foot, su, sv
+
+
 def _wrap(x: np.ndarray, lo: float, hi: float, closed: bool) -> np.ndarray:
     return lo + np.mod(x - lo, hi - lo) if closed else x
 
@@ -226,7 +258,7 @@ def _step(
     va: np.ndarray,
     bounds: tuple[float, float, float, float],
     closed: tuple[bool, bool],
-) -> tuple[np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Newton step (eq. 6.6-6.7), Gauss-Newton where J is not PD, active set at edges."""
     u0, u1, v0, v1 = bounds
     rd = np.einsum("kij,ij->kj", E[1:], r)  # r.S_u, r.S_v, r.S_uu, r.S_uv, r.S_vv
@@ -261,4 +293,77 @@ def _step(
     if np.any(bad):
         du[bad] = 0.0
         dv[bad] = 0.0
-    return du, dv
+    # smallest eigenvalue of the Newton matrix where it is the true Hessian (else 0)
+    half_tr, half_df = 0.5 * (a11 + a22), 0.5 * (a11 - a22)
+    lam = np.where(pd & ~fix_u & ~fix_v, half_tr - np.sqrt(half_df * half_df + a12 * a12), 0.0)
+    return du, dv, lam, guu, gvv
+
+
+#: accept a Newton step without re-evaluation when the bounds of :func:`_bounded_step_ok`
+#: guarantee an error of the signed distance of at most DIST_TOL_MM (and of the foot
+#: point along the surface of at most ``foot_tol_mm``, an argument)
+DIST_TOL_MM = 1e-10
+
+
+def _neighbourhood_max(ev: PatchEvaluator) -> np.ndarray:
+    """(cells,) max of the third-derivative bound over each cell and its 8 neighbours."""
+    assert ev.cell_bounds is not None
+    m3 = ev.cell_bounds[2].reshape(-1, ev.n_cells_v)
+    pad = np.pad(m3, 1, mode="edge")
+    h, w = m3.shape
+    near = np.max(
+        [pad[1 + i : h + 1 + i, 1 + j : w + 1 + j] for i in (-1, 0, 1) for j in (-1, 0, 1)], axis=0
+    )
+    return near.reshape(-1)
+
+
+def _bounded_step_ok(
+    E: np.ndarray,
+    r2: np.ndarray,
+    m1: np.ndarray,
+    du: np.ndarray,
+    dv: np.ndarray,
+    lam: np.ndarray,
+    m3: np.ndarray,
+    h_min: tuple[float, float],
+    foot_tol_mm: float,
+) -> np.ndarray:
+    """Whether a Taylor-evaluated Newton step is final, by explicit error bounds.
+
+    Polynomial (non-rational) patches only. With l = |du| + |dv| and M3 the largest
+    third-partial bound of the cell and its neighbours (the step is at most the
+    narrowest knot span in each direction, so it stays within them), m1 and m2 the
+    largest first and second partials at the start plus their growth along the step:
+
+    * the second-order expansion of S is off by at most M3 l^3 / 6 (Taylor's remainder);
+    * after an exact Newton step the gradient of F = |S - P|^2 / 2 is the remainder of
+      its own expansion, |grad F| <= sqrt(2) F3 l^2 / 2, where F3 = 3 m1 m2 + |r| M3
+      bounds the third derivatives of F along the step; with lambda the smallest
+      eigenvalue of the Hessian (minus its possible change 2 F3 l along the step), the
+      parameters are within e = sqrt(2) |grad F| / lambda of the exact foot point, the
+      foot point within sqrt(2) m1 e along the surface;
+    * d(u, v) = (P - S) . n is stationary at the foot point, with second derivatives
+      at most m2 + |r| m2^2 / lambda (second fundamental form, plus |d| times the
+      third), so the distance is off by at most that times e^2, plus the Taylor term.
+
+    Accepted when the distance bound is <= DIST_TOL_MM and the foot bound <= foot_tol_mm.
+    """
+    l1 = np.abs(du) + np.abs(dv)
+    m2 = np.sqrt(np.max([np.einsum("ij,ij->j", E[k], E[k]) for k in (3, 4, 5)], axis=0))
+    m2s = m2 + m3 * l1
+    m1s = m1 + m2s * l1
+    r = np.sqrt(r2) + m1s * l1
+    F3 = 3.0 * m1s * m2s + r * m3
+    lam_eff = lam - 2.0 * F3 * l1
+    taylor = m3 * l1**3 / 6.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        e = np.sqrt(2.0) * (np.sqrt(2.0) * 0.5 * F3 * l1 * l1) / lam_eff
+        dist_err = (m2s + r * m2s * m2s / lam_eff) * e * e + taylor
+        foot_err = np.sqrt(2.0) * m1s * e
+    return (
+        (lam_eff > 0)
+        & (dist_err <= DIST_TOL_MM)
+        & (foot_err <= foot_tol_mm)
+        & (np.abs(du) <= h_min[0])
+        & (np.abs(dv) <= h_min[1])
+    )

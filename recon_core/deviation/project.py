@@ -31,7 +31,7 @@ from .evaluate import PatchEvaluator
 from .newton import NewtonResult, closed_directions, newton_project
 from .seed import Tessellation, closest_on_tessellations, tessellate_all
 
-_BLOCK = 1 << 18
+_BLOCK = 1 << 17
 
 
 @dataclass(frozen=True, eq=False)
@@ -89,6 +89,7 @@ def _newton_blocks(
     closed: tuple[bool, bool],
     tol_mm: float,
     max_iter: int,
+    foot_tol_mm: float,
     progress: ProgressFn | None,
     frac: tuple[float, float],
 ) -> list[NewtonResult]:
@@ -102,6 +103,7 @@ def _newton_blocks(
                 uv[i : i + _BLOCK],
                 tol_mm=tol_mm,
                 max_iter=max_iter,
+                foot_tol_mm=foot_tol_mm,
                 closed=closed,
             )
         )
@@ -127,24 +129,32 @@ def project_points(
     triangle_budget: int = 200_000,
     tol_mm: float = 1e-4,
     max_iter: int = 20,
+    foot_tol_mm: float = 1e-3,
     progress: ProgressFn | None = None,
 ) -> Projection:
     """Closest points and signed distances of ``points`` (N, 3) mm on one or more patches.
 
     ``triangle_budget`` sizes the seed tessellation (all patches together),
-    ``tol_mm`` is Newton's step-length test on the surface, ``max_iter`` caps the
+    ``tol_mm`` is Newton's step-length test on the surface, ``foot_tol_mm`` the foot
+    point accuracy for the one-evaluation acceptance of polynomial patches (distances
+    are then within 1e-10 mm, see :func:`.newton._bounded_step_ok`), ``max_iter`` caps the
     iterations (points that hit it come back with ``converged`` False).
     """
     pts = _check_points(points)
     surfs = [surfaces] if isinstance(surfaces, SurfaceArrays) else list(surfaces)
     if not surfs:
         raise ParameterError("no surfaces to project on")
-    if not (tol_mm > 0 and max_iter >= 1):
-        raise ParameterError(f"need tol_mm > 0 and max_iter >= 1, got {tol_mm}, {max_iter}")
+    if not (tol_mm > 0 and foot_tol_mm > 0 and max_iter >= 1):
+        raise ParameterError(
+            f"need tol_mm > 0, foot_tol_mm > 0, max_iter >= 1; got {tol_mm}, {foot_tol_mm}, {max_iter}"
+        )
     shift = _shift_of(surfs)
     evs = [PatchEvaluator.from_surface(s, shift) for s in surfs]
     closed = [closed_directions(e) for e in evs]
     local = pts - shift
+    order = spatial_order(local)
+    if order is not None:  # scattered input: work in voxel order, restore at the end
+        local = local[order]
     report_progress(progress, 0.0, "deviation: tessellating the surfaces")
     tess = tessellate_all(evs, triangle_budget)
     seeds = closest_on_tessellations(local, tess)
@@ -153,30 +163,38 @@ def project_points(
     n = len(pts)
     res = _empty(n)
     for k, ev in enumerate(evs):
-        sel = np.flatnonzero(seeds.patch == k)
+        one = len(evs) == 1
+        sel = np.arange(n) if one else np.flatnonzero(seeds.patch == k)
         if sel.size == 0:
             continue
         lo = 0.2 + 0.7 * k / len(evs)
         parts = _newton_blocks(
             ev,
-            local[sel],
-            seeds.uv[sel],
+            local if one else local[sel],
+            seeds.uv if one else seeds.uv[sel],
             closed[k],
             tol_mm,
             max_iter,
+            foot_tol_mm,
             progress,
             (lo, lo + 0.7 / len(evs)),
         )
         _store(res, sel, _concat(parts), k)
 
     if len(evs) > 1:
-        _recheck_boundary(res, local, evs, closed, tess, tol_mm, max_iter)
+        _recheck_boundary(res, local, evs, closed, tess, tol_mm, max_iter, foot_tol_mm)
     report_progress(progress, 1.0, "deviation: projected")
+    res["foot"] = res["foot"] + shift
+    if order is not None:
+        for key, val in res.items():
+            back = np.empty_like(val)
+            back[order] = val
+            res[key] = back
     return Projection(
         distance=res["distance"],
         patch=res["patch"],
         uv=res["uv"],
-        foot=res["foot"] + shift,
+        foot=res["foot"],
         normal=res["normal"],
         on_boundary=res["on_boundary"],
         tangential_mm=res["tangential_mm"],
@@ -184,6 +202,32 @@ def project_points(
         evaluations=res["evaluations"],
         seed_chord_error_mm=max(t.chord_error_mm for t in tess),
     )
+
+
+def spatial_order(points: np.ndarray, min_points: int = 50_000) -> np.ndarray | None:
+    """A voxel order for points that come in no spatial order, else None.
+
+    Open3D's closest-point queries and the span-table gathers run about twice as fast
+    on spatially coherent input (scan order). Coherence test: the median distance
+    between consecutive points (10 k samples) against the mean spacing
+    sqrt(area / N), area ~ the two largest bounding-box extents; above 10 spacings the
+    points are sorted by the index of a grid of ~N / 16 voxels (one argsort).
+    """
+    n = len(points)
+    if n < min_points:
+        return None
+    ext = np.sort(np.ptp(points, axis=0))
+    spacing = np.sqrt(max(ext[1] * ext[2], 1e-12) / n)
+    i = np.linspace(0, n - 2, 10_000).astype(np.int64)
+    step = float(np.median(np.linalg.norm(points[i + 1] - points[i], axis=1)))
+    if step <= 10.0 * spacing:
+        return None
+    cell = max(float(ext[2]) / np.cbrt(n / 16.0), 4.0 * spacing, 1e-9)
+    lo = points.min(axis=0)
+    g = ((points - lo) / cell).astype(np.int64)
+    dims = g.max(axis=0) + 1
+    key = (g[:, 0] * dims[1] + g[:, 1]) * dims[2] + g[:, 2]
+    return np.argsort(key, kind="stable")
 
 
 def _empty(n: int) -> dict[str, np.ndarray]:
@@ -201,6 +245,11 @@ def _empty(n: int) -> dict[str, np.ndarray]:
 
 
 def _store(res: dict[str, np.ndarray], sel: np.ndarray, nr: NewtonResult, k: int) -> None:
+    if sel.size == len(res["patch"]) and np.all(sel[1:] > sel[:-1]):  # all points, in order
+        for key in NewtonResult.__dataclass_fields__:
+            res[key] = getattr(nr, key)
+        res["patch"][:] = k
+        return
     for key in NewtonResult.__dataclass_fields__:
         res[key][sel] = getattr(nr, key)
     res["patch"][sel] = k
@@ -214,6 +263,7 @@ def _recheck_boundary(
     tess: list[Tessellation],
     tol_mm: float,
     max_iter: int,
+    foot_tol_mm: float,
 ) -> None:
     """Step 5: feet on a patch boundary are projected on the other patches too."""
     cand = np.flatnonzero(res["on_boundary"])
@@ -226,7 +276,13 @@ def _recheck_boundary(
             continue
         seeds = closest_on_tessellations(local[mine], [tess[k]])
         nr = newton_project(
-            ev, local[mine], seeds.uv, tol_mm=tol_mm, max_iter=max_iter, closed=closed[k]
+            ev,
+            local[mine],
+            seeds.uv,
+            tol_mm=tol_mm,
+            max_iter=max_iter,
+            closed=closed[k],
+            foot_tol_mm=foot_tol_mm,
         )
         dist = np.linalg.norm(local[mine] - nr.foot, axis=1)
         pos = np.searchsorted(cand, mine)

@@ -78,6 +78,7 @@ def cad_deviation_report(
         triangle_budget=params.seed_triangles,
         tol_mm=params.newton_tol_mm,
         max_iter=params.newton_max_iter,
+        foot_tol_mm=params.newton_foot_tol_mm,
     )
     # orientation from the file: flip the carrier's sign where its normal opposes the mesh's
     flip = np.einsum("ij,ij->i", exact.normal, mp.normal) < 0

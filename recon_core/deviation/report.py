@@ -152,6 +152,7 @@ def deviation_report(
         triangle_budget=params.seed_triangles,
         tol_mm=params.newton_tol_mm,
         max_iter=params.newton_max_iter,
+        foot_tol_mm=params.newton_foot_tol_mm,
         progress=progress,
     )
     outside = pr.on_boundary & (pr.tangential_mm > params.outside_margin_mm)

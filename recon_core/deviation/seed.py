@@ -112,17 +112,25 @@ def closest_on_tessellations(points: np.ndarray, tessellations: list[Tessellatio
     ans = scene.compute_closest_points(query)
     gids = ans["geometry_ids"].numpy().astype(np.int64)
     prim = ans["primitive_ids"].numpy().astype(np.int64)
-    bary = ans["primitive_uvs"].numpy().astype(np.float64)
+    bary = ans["primitive_uvs"].numpy().astype(np.float64)  # (a, b) of q1, q2
     lut = np.full(max(gid_to_patch) + 1, -1, dtype=np.int64)
     for gid, k in gid_to_patch.items():
         lut[gid] = k
     if np.any(gids > len(lut) - 1):
         raise ParameterError("tessellation query returned no triangle for some points")
     patch = lut[gids]
+    a, b = bary[:, 0], bary[:, 1]
+    if len(tessellations) == 1:
+        return Seeds(patch, _interpolate_uv(tessellations[0], prim, a, b))
     uv = np.empty((len(points), 2))
-    w = np.stack([1.0 - bary[:, 0] - bary[:, 1], bary[:, 0], bary[:, 1]], axis=1)
     for k, tess in enumerate(tessellations):
         sel = np.flatnonzero(patch == k)
-        tri_uv = tess.uv[tess.triangles[prim[sel]]]  # (n, 3, 2)
-        uv[sel] = np.einsum("nk,nkc->nc", w[sel], tri_uv)
+        uv[sel] = _interpolate_uv(tess, prim[sel], a[sel], b[sel])
     return Seeds(patch, uv)
+
+
+def _interpolate_uv(tess: Tessellation, prim: np.ndarray, a: np.ndarray, b: np.ndarray):
+    """(1 - a - b) uv0 + a uv1 + b uv2 of the triangles ``prim``, (n, 2)."""
+    tri = tess.triangles[prim]
+    uv0, uv1, uv2 = tess.uv[tri[:, 0]], tess.uv[tri[:, 1]], tess.uv[tri[:, 2]]
+    return uv0 + a[:, None] * (uv1 - uv0) + b[:, None] * (uv2 - uv0)

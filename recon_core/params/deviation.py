@@ -52,6 +52,13 @@ class DeviationParams(BaseModel):
         le=1.0,
         description="Newton stops when its step on the surface is below this",
     )
+    newton_foot_tol_mm: float = Field(
+        default=1e-3,
+        gt=0,
+        le=1.0,
+        description="Foot points along the surface to this; a Newton step whose error bounds "
+        "guarantee it (and 1e-10 mm in the distance) ends the iteration",
+    )
     newton_max_iter: int = Field(default=20, ge=1, le=200, description="Newton iterations at most")
     image_width_px: int = Field(
         default=1600, ge=200, le=8000, description="Deviation picture width"

@@ -91,11 +91,15 @@ def test_plane_far_from_origin_exact():
         u, v = rng.uniform(0, 1, 5000), rng.uniform(0, 1, 5000)
         S, n = frame(surf, u, v)
         d = rng.uniform(-50, 50, 5000)
-        pr = project_points(S + d[:, None] * n, surf)
+        P = S + d[:, None] * n
+        pr = project_points(P, surf)
         assert pr.converged.all()
         assert np.abs(pr.distance - d).max() < 1e-8
-        assert np.abs(pr.foot - S).max() < 1e-8
-        np.testing.assert_allclose(pr.normal, n, atol=1e-12)
+        assert np.linalg.norm(pr.foot - S, axis=1).max() < 1e-3  # foot_tol_mm's default
+        np.testing.assert_allclose(pr.normal, n, atol=1e-9)
+        tight = project_points(P, surf, foot_tol_mm=1e-9)  # exact foot points on request
+        assert np.abs(tight.foot - S).max() < 1e-8
+        assert np.abs(tight.distance - d).max() < 1e-8
 
 
 def test_sign_follows_su_cross_sv():
@@ -128,10 +132,14 @@ def test_curved_polynomial_patches_exact(kind):
     u, v = rng.uniform(0, 1, 4000), rng.uniform(0, 1, 4000)
     S, n = frame(surf, u, v)
     d = rng.uniform(-100, 100, 4000)  # well inside the radii of curvature (>= 5 m)
-    pr = project_points(S + d[:, None] * n, surf)
+    P = S + d[:, None] * n
+    pr = project_points(P, surf)
     assert pr.converged.all()
     assert np.abs(pr.distance - d).max() < 1e-8
-    assert np.abs(pr.uv - np.stack([u, v], 1)).max() < 1e-10
+    assert np.linalg.norm(pr.foot - S, axis=1).max() < 1e-3
+    tight = project_points(P, surf, foot_tol_mm=1e-9)
+    assert np.abs(tight.uv - np.stack([u, v], 1)).max() < 1e-10
+    assert np.abs(tight.distance - d).max() < 1e-8
 
 
 def test_cylinder_nurbs_exact_across_the_seam_and_near_the_axis():
@@ -260,3 +268,46 @@ def test_bad_input_is_rejected():
         project_points(np.zeros((3, 3)), bad)
     with pytest.raises(ParameterError):
         deviation_report(np.zeros((3, 3)), [("a", plane), ("a", plane)])
+
+
+def test_one_evaluation_acceptance_keeps_its_bounds():
+    """Polynomial patches: a step accepted by the error bounds (no re-evaluation) gives
+    distances within 1e-10 mm and foot points within foot_tol_mm of a tightly
+    iterated reference, on a wavy bicubic with points up to 100 mm off."""
+    rng = np.random.default_rng(6)
+    nu, nv = 12, 10
+    X, Y = np.meshgrid(np.linspace(0, 3000, nu), np.linspace(0, 2000, nv), indexing="ij")
+    Z = 200 * np.sin(X / 600) * np.cos(Y / 500) + rng.normal(0, 30, X.shape)
+    surf = SurfaceArrays(3, 3, _clamped(nu, 3), _clamped(nv, 3), np.stack([X, Y, Z], -1))
+    u, v = rng.uniform(0.02, 0.98, 20_000), rng.uniform(0.02, 0.98, 20_000)
+    S, n = frame(surf, u, v)
+    off = np.r_[rng.uniform(-5, 5, 15_000), rng.uniform(-100, 100, 5_000)]
+    P = S + off[:, None] * n
+    fast = project_points(P, surf)
+    ref = project_points(P, surf, tol_mm=1e-9, foot_tol_mm=1e-12)
+    assert fast.converged.all() and ref.converged.all()
+    assert np.mean(fast.evaluations[:15_000] == 1) > 0.5  # the bound is what stopped them
+    assert ref.evaluations.mean() > fast.evaluations.mean()
+    assert np.abs(fast.distance - ref.distance).max() <= 1e-10
+    assert np.linalg.norm(fast.foot - ref.foot, axis=1).max() <= 1e-3
+
+
+def test_scattered_input_order_gives_the_same_result():
+    """Points in no spatial order are worked in voxel order and restored: same answers."""
+    from recon_core.deviation.project import spatial_order
+
+    rng = np.random.default_rng(7)
+    plane = bilinear([0, 0, 0], [4000, 0, 0], [0, 3000, 0], [4000, 3000, 100])
+    g = np.linspace(0, 1, 300)
+    U, V = np.meshgrid(g, g, indexing="ij")
+    S, n = frame(plane, U.ravel(), V.ravel())
+    d = rng.normal(0, 2, len(S))
+    P = S + d[:, None] * n  # raster (scan) order
+    assert spatial_order(P) is None
+    perm = rng.permutation(len(P))
+    order = spatial_order(P[perm])
+    assert order is not None and np.array_equal(np.sort(order), np.arange(len(P)))
+    a, b = project_points(P, plane), project_points(P[perm], plane)
+    np.testing.assert_allclose(b.distance, a.distance[perm], atol=1e-12)
+    np.testing.assert_allclose(b.foot, a.foot[perm], atol=1e-9)
+    np.testing.assert_allclose(b.distance, d[perm], atol=1e-8)
