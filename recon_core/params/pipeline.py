@@ -6,6 +6,14 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from .deviation import DeviationParams
+from .export import ExportParams
+from .filtering import FilterParams
+from .fitting import FitParams
+from .io import IngestParams
+from .meshing import MeshParams
+from .registration import RegistrationParams
+
 Stage = Literal["ingest", "register", "filter", "mesh", "fit", "deviation", "export", "report"]
 
 
@@ -15,15 +23,34 @@ class ObjectParams(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     kind: Literal["auto", "propeller", "hull", "generic"] = Field(
-        "auto", description="propeller: hub + blades from cylindrical sections; hull: stations/"
-        "waterlines and a skinned side; generic: least-squares patches; auto: detected")
+        "auto",
+        description="propeller: hub + blades from cylindrical sections; hull: stations/"
+        "waterlines and a skinned side; generic: least-squares patches; auto: detected",
+    )
 
 
 class PipelineParams(BaseModel):
     """Every parameter of a job. Unknown keys are refused (HTTP 422)."""
 
-    model_config = ConfigDict(extra="forbid", json_schema_extra={
-        "examples": [{"object": {"kind": "propeller"}, "until": "report"}]})
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {
+                    "object": {"kind": "propeller"},
+                    "deviation": {"tolerance_mm": 0.5},
+                    "until": "report",
+                }
+            ]
+        },
+    )
 
     object: ObjectParams = Field(default_factory=ObjectParams)
+    ingest: IngestParams = Field(default_factory=IngestParams)
+    registration: RegistrationParams = Field(default_factory=RegistrationParams)
+    filtering: FilterParams = Field(default_factory=FilterParams)
+    meshing: MeshParams = Field(default_factory=MeshParams)
+    fitting: FitParams = Field(default_factory=FitParams)
+    deviation: DeviationParams = Field(default_factory=DeviationParams)
+    export: ExportParams = Field(default_factory=ExportParams)
     until: Stage = Field("report", description="stop after this stage (a partial job)")

@@ -1,0 +1,3 @@
+"""Imports every stage module so that each registers its phases (see `stages`)."""
+
+from . import ingest  # noqa: F401

@@ -1,0 +1,182 @@
+"""Stage ``register``: voxel sizes → prepared views (per view) → pairs (per pair) → graph.
+
+The same steps as :func:`recon_core.registration.register_views`, split at the points
+where the work can spread over workers: each view's pyramid and features, each
+pair's hypotheses and verification. The result is ``work/register/registration.json``
+(``MultiViewResult.to_dict()``), the poses every later stage uses.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..params import PipelineParams
+from ..types import ProgressFn
+from .ingest import load_views, view_index
+from .stages import Phase, register_stage
+from .store import load_view
+from .workspace import Workspace
+
+REGISTRATION = "work/register/registration.json"
+_SCALE = "work/register/scale.json"
+_PAIRS = "work/register/pairs.json"
+
+
+def _prepared_rel(k: int) -> str:
+    return f"work/register/prepared_{k:03d}.npz"
+
+
+def _pair_rel(i: int, j: int) -> str:
+    return f"work/register/pair_{i:03d}_{j:03d}.npz"
+
+
+def _hints(views) -> list[np.ndarray] | None:
+    if all(v.T_world_view_hint is not None for v in views):
+        return [np.asarray(v.T_world_view_hint, dtype=np.float64) for v in views]
+    return None
+
+
+# ---------------------------------------------------------------- phase 1: scale
+
+def _scale(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
+    from ..registration import choose_voxel_sizes
+
+    prm = params.registration
+    views = load_views(ws)
+    if len(views) < 2:
+        ws.write_json(_SCALE, {"single_view": True})
+        return
+    coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points)
+    hints = _hints(views) if prm.use_hints != "never" else None
+    ws.write_json(_SCALE, {"single_view": False, "coarse_mm": coarse, "fine_mm": fine,
+                           "use_hints": hints is not None})
+
+
+def _single(ws: Workspace) -> bool:
+    return bool(ws.read_json(_SCALE)["single_view"])
+
+
+# ---------------------------------------------------------------- phase 2: prepare
+
+def _view_units(ws: Workspace, params: PipelineParams) -> list[str]:
+    return [] if _single(ws) else [str(k) for k in range(len(view_index(ws)))]
+
+
+def _prepare(ws: Workspace, params: PipelineParams, unit: str, progress: ProgressFn | None) -> None:
+    from ..registration import prepare_view
+
+    k = int(unit)
+    scale = ws.read_json(_SCALE)
+    view = load_view(ws, view_index(ws)[k]["file"])
+    prepared = prepare_view(view, scale["coarse_mm"], scale["fine_mm"], params.registration.n_levels)
+    ws.write_arrays(_prepared_rel(k), **prepared.to_npz_dict())
+
+
+def _load_prepared(ws: Workspace, k: int):
+    from ..registration import PreparedView
+
+    return PreparedView.from_npz_dict(ws.read_arrays(_prepared_rel(k)))
+
+
+def _choose_pairs(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
+    from ..registration import candidate_pairs
+
+    if _single(ws):
+        ws.write_json(_PAIRS, [])
+        return
+    n = len(view_index(ws))
+    prepared = [_load_prepared(ws, k) for k in range(n)]
+    hints = _hints(load_views(ws)) if ws.read_json(_SCALE)["use_hints"] else None
+    pairs = candidate_pairs(prepared, hints, params.registration.max_views_all_pairs)
+    ws.write_json(_PAIRS, [list(p) for p in pairs])
+
+
+# ---------------------------------------------------------------- phase 3: pairs
+
+def _pair_units(ws: Workspace, params: PipelineParams) -> list[str]:
+    return [f"{i}-{j}" for i, j in ws.read_json(_PAIRS)]
+
+
+def _register_pair(ws: Workspace, params: PipelineParams, unit: str,
+                   progress: ProgressFn | None) -> None:
+    from ..registration.multiview import register_candidate_pair
+    from ..types import invert_rigid
+
+    i, j = (int(s) for s in unit.split("-"))
+    n_pair = [tuple(p) for p in ws.read_json(_PAIRS)].index((i, j))
+    T0 = None
+    if ws.read_json(_SCALE)["use_hints"]:
+        hi, hj = (load_view(ws, view_index(ws)[k]["file"]).T_world_view_hint for k in (i, j))
+        T0 = invert_rigid(hi) @ hj
+    result = register_candidate_pair(_load_prepared(ws, i), _load_prepared(ws, j), T0, i, j,
+                                     params.registration, n_pair)
+    ws.write_arrays(_pair_rel(i, j), **pair_result_to_arrays(result))
+
+
+def _solve(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
+    from ..registration import solve_multiview
+
+    entries = view_index(ws)
+    if _single(ws):
+        view = load_view(ws, entries[0]["file"])
+        T = view.T_world_view_hint if view.T_world_view_hint is not None else np.eye(4)
+        ws.write_json(REGISTRATION, {
+            "views": [{"name": view.name, "T_world_view": T.tolist(), "converged": True,
+                       "fitness": 1.0, "inlier_rmse_mm": 0.0, "failed": False,
+                       "reason": "single view: nothing to register"}],
+            "pairs": [], "reference": 0, "warnings": [], "timings": {}, "voxels_mm": [0.0, 0.0]})
+        return
+    n = len(entries)
+    prepared = [_load_prepared(ws, k) for k in range(n)]
+    results = [pair_result_from_arrays(ws.read_arrays(_pair_rel(i, j)))
+               for i, j in ws.read_json(_PAIRS)]
+    hints = _hints(load_views(ws)) if ws.read_json(_SCALE)["use_hints"] else None
+    res = solve_multiview(n, results, prepared, params.registration, hints, progress)
+    out = res.to_dict()
+    for v, e in zip(out["views"], entries, strict=True):
+        v["name"] = e["name"]
+    ws.write_json(REGISTRATION, out)
+
+
+def registration_poses(ws: Workspace) -> tuple[list[np.ndarray], list[bool]]:
+    """Per view: ``T_world_view`` and whether it registered (after ``register``)."""
+    reg = ws.read_json(REGISTRATION)
+    return ([np.asarray(v["T_world_view"], dtype=np.float64) for v in reg["views"]],
+            [not v["failed"] for v in reg["views"]])
+
+
+# ---------------------------------------------------------------- (de)serialisation
+
+def pair_result_to_arrays(r) -> dict[str, np.ndarray]:
+    """A ``PairResult`` as plain arrays (for npz), hypotheses included."""
+    alts = r.alternatives
+    return {
+        "ij": np.array([r.i, r.j, r.hypotheses_tried, r.level, int(r.converged)]),
+        "scores": np.array([r.fitness, r.inlier_rmse_mm, r.overlap]),
+        "T_a_b": r.T_a_b, "information": r.information, "reason": np.array(r.reason),
+        "alt_T": np.array([h.T_a_b for h in alts]).reshape(-1, 4, 4),
+        "alt_info": np.array([h.information for h in alts]).reshape(-1, 6, 6),
+        "alt_scores": np.array([[h.overlap, h.fitness, h.inlier_rmse_mm] for h in alts]).reshape(-1, 3),
+        "alt_origin": np.array([h.origin for h in alts] or [""]),
+    }
+
+
+def pair_result_from_arrays(a: dict[str, np.ndarray]):
+    from ..registration import Hypothesis, PairResult
+
+    i, j, tried, level, converged = (int(x) for x in a["ij"])
+    alts = tuple(
+        Hypothesis(a["alt_T"][k], float(s[0]), float(s[1]), float(s[2]), str(a["alt_origin"][k]),
+                   a["alt_info"][k])
+        for k, s in enumerate(a["alt_scores"]))
+    f, rmse, overlap = (float(x) for x in a["scores"])
+    return PairResult(i, j, a["T_a_b"], bool(converged), f, rmse, overlap, a["information"],
+                      tried, alts, level, str(a["reason"]))
+
+
+register_stage(
+    "register",
+    Phase("register", "scale", None, None, _scale),
+    Phase("register", "prepare", _view_units, _prepare, _choose_pairs),
+    Phase("register", "pairs", _pair_units, _register_pair, _solve),
+)
