@@ -149,13 +149,13 @@ def main(argv=None) -> int:
 
     if not args.no_loop:
         t_loop, fit = _timed(
-            lambda: fit_surface(Z, n_ctrl_u=8, n_ctrl_v=8, max_ctrl_u=60, max_ctrl_v=60, tol_mm=0.4),
+            lambda: fit_surface(Z, n_ctrl_u=8, n_ctrl_v=8, max_ctrl_u=60, max_ctrl_v=60, tol_mm=0.33),
             args.loop_repeats,
         )
         res["fit_surface_loop"] = {
             "s": t_loop, "median_s": statistics.median(t_loop), "history": fit.history,
             "converged": fit.converged, "rms_mm": fit.rms_mm, "max_mm": fit.max_mm,
-            "settings": "PCA plane, 8x8 start, max 60x60, tol 0.4 mm cell RMS (noise 0.3), "
+            "settings": "PCA plane, 8x8 start, max 60x60, tol 0.33 mm cell RMS (noise 0.3, significance 3), "
                         "defaults: 1 parameter-correction round x 2 Gauss-Newton steps per iteration",
         }
         print(f"fit_surface loop on {N} points: {statistics.median(t_loop):.2f} s, "

@@ -115,23 +115,26 @@ def assemble_normal_equations(
     Nu = basis_funs_fast(pu, knots_u, cu_s + pu, u[order])[:, 0]
     Nv = basis_funs_fast(pv, knots_v, cv_s + pv, v[order])[:, 0]
     kk = (pu + 1) * (pv + 1)
-    B = (Nu[:, :, None] * Nv[:, None, :]).reshape(-1, kk)
-    Z = z[order]
+    dz = z.shape[1]
+    # one buffer [B | Z] (N, kk + d) in cell order, so each cell is one (kk × n_c)(n_c × (kk + d)) product
+    BZ = np.empty((u.shape[0], kk + dz))
+    np.multiply(Nu[:, :, None], Nv[:, None, :], out=BZ[:, :kk].reshape(-1, pu + 1, pv + 1))
+    BZ[:, kk:] = z[order]
+    Z = BZ[:, kk:]
     if weights is not None:
         w = np.asarray(weights, dtype=float)[order]
-        BW = B * w[:, None]
+        BW = BZ[:, :kk] * w[:, None]
         zz = np.einsum("nd,nd,n->d", Z, Z, w)
     else:
-        BW = B
+        BW = BZ[:, :kk]
         zz = np.einsum("nd,nd->d", Z, Z)
     starts = np.concatenate([[0], np.cumsum(counts)])
     occupied = np.flatnonzero(counts)
-    G = np.empty((occupied.size, kk, kk))
-    R = np.empty((occupied.size, kk, Z.shape[1]))
+    GR = np.empty((occupied.size, kk, kk + dz))
     for t, c in enumerate(occupied):
         a, b = starts[c], starts[c + 1]
-        G[t] = BW[a:b].T @ B[a:b]
-        R[t] = BW[a:b].T @ Z[a:b]
+        GR[t] = BW[a:b].T @ BZ[a:b]
+    G, R = GR[:, :, :kk], GR[:, :, kk:]
     # global indices of each occupied cell's kk basis functions
     nu = n_wrap_u or n_basis(pu, knots_u)
     nv = n_basis(pv, knots_v)
@@ -145,8 +148,8 @@ def assemble_normal_equations(
     cols = np.tile(idx, (1, kk)).ravel()
     n = nu * nv
     M = sp.coo_matrix((G.ravel(), (rows, cols)), shape=(n, n)).tocsr()
-    rhs = np.zeros((n, Z.shape[1]))
-    np.add.at(rhs, idx.ravel(), R.reshape(-1, Z.shape[1]))
+    rhs = np.zeros((n, dz))
+    np.add.at(rhs, idx.ravel(), R.reshape(-1, dz))
     return NormalEquations(matrix=M, rhs=rhs, zz=zz, n_points=int(u.shape[0]))
 
 

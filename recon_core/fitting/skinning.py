@@ -37,6 +37,11 @@ from .project import project_to_surface
 from .results import SurfaceFit
 
 
+def _loop_normal(points: np.ndarray) -> np.ndarray:
+    """Vector area of a closed polyline (Σ p_i × p_{i+1}): its turning sense."""
+    return np.cross(points, np.roll(points, -1, axis=0)).sum(axis=0)
+
+
 def skin_v_params(section_ctrl: np.ndarray) -> np.ndarray:
     """(K,) v-parameters from (K, n_u, d) section control points: the chord-length
     parameters of each control column, averaged over the columns (§10.3)."""
@@ -55,6 +60,7 @@ def skin_sections(
     n_ctrl_u: int | None = None, max_ctrl_u: int = 60, n_ctrl_v: int | None = None,
     fixed_ends: bool = False, tol_measure: str = "max", param_correction: int = 2,
     newton_steps: int = 2, projection_steps: int = 3, max_iterations: int = 30,
+    closed: bool = False,
 ) -> SurfaceFit:
     """A B-spline surface through ordered sections (K of (N_k, 3) mm), u along them.
 
@@ -69,6 +75,10 @@ def skin_sections(
             on scanned sections it would pin the surface to two noisy points each.
         n_ctrl_v: ``None`` = interpolate the K sections; fewer = approximate them.
         projection_steps: Gauss-Newton steps of the final point-to-surface distances.
+        closed: closed sections (blade profiles, a hub's waterlines): periodic section
+            fits with common breakpoints, each clamped at its seam (its first point),
+            so the surface is closed in ``u`` and C^(p-1) across the seam; the seams
+            should lie on one edge (e.g. the trailing edge) and the loops turn alike.
 
     Returns:
         :class:`SurfaceFit`; ``u, v`` of the points in section order (concatenated),
@@ -79,17 +89,18 @@ def skin_sections(
     if K < 2:
         raise FittingError(f"skinning needs at least 2 sections, got {K}")
     secs = [check_points(s, (3,), 2) for s in sections]
-    d0 = secs[0][-1] - secs[0][0]
-    for k, s in enumerate(secs[1:], start=1):
-        if float((s[-1] - s[0]) @ d0) < 0.0:
-            raise ParameterError(f"section {k} runs the other way from section 0: orient the sections alike")
+    dirs = [_loop_normal(s) if closed else s[-1] - s[0] for s in secs]
+    for k in range(1, K):
+        if float(dirs[k] @ dirs[0]) < 0.0:
+            what = "turns" if closed else "runs"
+            raise ParameterError(f"section {k} {what} the other way from section 0: orient the sections alike")
     q = int(min(degree_v, K - 1))
     if n_ctrl_v is not None and not q + 1 <= n_ctrl_v <= K:
         raise ParameterError(f"n_ctrl_v must be in {q + 1}..{K} (sections), got {n_ctrl_v}")
     fits = fit_curves_common(
         secs, degree=degree_u, tol_mm=tol_mm, n_ctrl=n_ctrl_u, max_ctrl=max_ctrl_u,
         fixed_ends=fixed_ends, param_correction=param_correction, newton_steps=newton_steps,
-        max_iterations=max_iterations, tol_measure=tol_measure,
+        max_iterations=max_iterations, tol_measure=tol_measure, closed=closed,
     )
     ctrl = np.stack([f.arrays.ctrl for f in fits])  # (K, n_u, 3)
     knots_u = fits[0].arrays.knots
@@ -98,7 +109,10 @@ def skin_sections(
     if n_ctrl_v is None or n_ctrl_v == K:
         knots_v = averaging_knots(vk, q)
         A = curve_design_matrix(q, knots_v, vk).toarray()  # (K, K), A9.1
-        net = np.linalg.solve(A, flat)
+        try:
+            net = np.linalg.solve(A, flat)
+        except np.linalg.LinAlgError as err:
+            raise FittingError(f"sections cannot be interpolated across (coincident sections?): {err}") from err
     else:
         knots_v = approximation_knots(vk, q, n_ctrl_v)
         A = curve_design_matrix(q, knots_v, vk)
@@ -109,9 +123,10 @@ def skin_sections(
     pts = np.vstack(secs)
     u0 = np.concatenate([f.u for f in fits])
     v0 = np.repeat(vk, [s.shape[0] for s in secs])
-    u, v, d = project_to_surface(arr, pts, u0, v0, projection_steps)
+    u, v, d = project_to_surface(arr, pts, u0, v0, projection_steps, periodic_u=closed)
     history = tuple((n_u, arr.ctrl.shape[1], rms, mx) for n_u, rms, mx in fits[0].history)
     return SurfaceFit(
         surface=surface_to_geomdl(arr), arrays=arr, u=u, v=v, rms_mm=float(np.sqrt(np.mean(d * d))),
         max_mm=float(d.max()), history=history, converged=bool(fits[0].converged),
+        periodic_u=closed,
     )

@@ -30,7 +30,13 @@ techniques", CAGD 19) and NURBS Book §9.4.2:
 The residual statistic (``tol_measure``) is the RMS of the point distances in a cell
 (default; cells with fewer than ``min_cell_points`` are not judged) or their max.
 The RMS is the default for scans because the largest of 10⁵ noise samples is ~4.4σ:
-a max-based tolerance below that would refine into the noise. A marked cell splits
+a max-based tolerance below that would refine into the noise. The RMS of ``n``
+noise samples itself scatters by ``σ / sqrt(2n)``, and among thousands of cells some
+exceed a tolerance just above σ by chance; so a cell counts as over tolerance only
+when its RMS minus ``significance`` (default 3) such standard errors still exceeds
+``tol_mm`` (a one-sided test; 0 = the plain comparison). Model error (a missing
+bump) passes this test easily; noise alone does not, so the loop stops instead of
+chasing noise to the control-point cap. A marked cell splits
 both of its spans (we do not guess the direction of the error), so the net grows in
 both directions; ``max_ctrl_u/v`` cap each.
 """
@@ -101,7 +107,14 @@ def _initial_layout(params: np.ndarray, degree: int, n_ctrl: int, closed: bool) 
     return KnotLayout(degree, False, approximation_knots(s, degree, n_ctrl))
 
 
-def _cell_stats(cell: np.ndarray, d: np.ndarray, n_cells: int, measure: str, min_points: int):
+def _cell_stats(cell: np.ndarray, d: np.ndarray, n_cells: int, measure: str, min_points: int,
+                significance: float = 0.0):
+    """Per-cell statistic to compare with the tolerance (0 for cells not judged).
+
+    ``rms``: the cell RMS lowered by ``significance`` standard errors of an RMS of
+    ``n`` samples (``rms / sqrt(2 n)``), i.e. a one-sided test that the cell is over
+    the tolerance; ``max``: the largest distance.
+    """
     count = np.bincount(cell, minlength=n_cells)
     if measure == "max":
         stat = np.zeros(n_cells)
@@ -111,6 +124,7 @@ def _cell_stats(cell: np.ndarray, d: np.ndarray, n_cells: int, measure: str, min
         ss = np.bincount(cell, weights=d * d, minlength=n_cells)
         stat = np.sqrt(np.divide(ss, count, out=np.zeros(n_cells), where=count > 0))
         judged = count >= min_points
+        stat = stat * (1.0 - significance / np.sqrt(2.0 * np.maximum(count, 1)))
     return np.where(judged, stat, 0.0)
 
 
@@ -137,7 +151,8 @@ def fit_surface_uv(
     periodic_u: bool = False, degree_u: int = 3, degree_v: int = 3, n_ctrl_u: int = 8,
     n_ctrl_v: int = 8, max_ctrl_u: int = 60, max_ctrl_v: int = 60, tol_mm: float = 0.5,
     tol_measure: str = "rms", smoothing: float = 1e-3, param_correction: int = 1, gn_steps: int = 2,
-    max_iterations: int = 10, min_cell_points: int = 20, progress: ProgressFn | None = None,
+    max_iterations: int = 10, min_cell_points: int = 20, significance: float = 3.0,
+    progress: ProgressFn | None = None,
 ) -> SurfaceFit:
     """:func:`fit_surface` from given parameters ``u, v`` (N,) in [0, 1] (steps 2-5).
 
@@ -156,8 +171,8 @@ def fit_surface_uv(
     for name, val, lo, hi in (("degree_u", degree_u, 1, 5), ("degree_v", degree_v, 1, 5)):
         if not lo <= val <= hi:
             raise ParameterError(f"{name} must be {lo}..{hi}, got {val}")
-    if not tol_mm > 0 or smoothing < 0 or tol_measure not in ("rms", "max"):
-        raise ParameterError("need tol_mm > 0, smoothing >= 0, tol_measure 'rms' or 'max'")
+    if not tol_mm > 0 or smoothing < 0 or significance < 0 or tol_measure not in ("rms", "max"):
+        raise ParameterError("need tol_mm > 0, smoothing >= 0, significance >= 0, tol_measure 'rms' or 'max'")
     n_ctrl_u = int(min(max(n_ctrl_u, degree_u + 1), max_ctrl_u))
     n_ctrl_v = int(min(max(n_ctrl_v, degree_v + 1), max_ctrl_v))
     if N < n_ctrl_u * n_ctrl_v and smoothing == 0.0:
@@ -181,7 +196,9 @@ def fit_surface_uv(
                         f"surface fit {lay_u.n_ctrl}x{lay_v.n_ctrl}: rms {rms:.3f} mm, max {mx:.3f} mm")
         su, sv = lay_u.span_of(u), lay_v.span_of(v)
         nsu, nsv = lay_u.n_spans, lay_v.n_spans
-        stat = _cell_stats(su * nsv + sv, d, nsu * nsv, tol_measure, min_cell_points).reshape(nsu, nsv)
+        stat = _cell_stats(
+            su * nsv + sv, d, nsu * nsv, tol_measure, min_cell_points, significance
+        ).reshape(nsu, nsv)
         if not np.any(stat > tol_mm):
             converged = True
             break
@@ -208,7 +225,8 @@ def fit_surface(
     periodic_u: bool | None = None, degree_u: int = 3, degree_v: int = 3, n_ctrl_u: int = 8,
     n_ctrl_v: int = 8, max_ctrl_u: int = 60, max_ctrl_v: int = 60, tol_mm: float = 0.5,
     tol_measure: str = "rms", smoothing: float = 1e-3, param_correction: int = 1, gn_steps: int = 2,
-    max_iterations: int = 10, min_cell_points: int = 20, progress: ProgressFn | None = None,
+    max_iterations: int = 10, min_cell_points: int = 20, significance: float = 3.0,
+    progress: ProgressFn | None = None,
 ) -> SurfaceFit:
     """Fit scattered points (N, 3) mm with a B-spline surface refined to ``tol_mm`` (module doc).
 
@@ -220,7 +238,8 @@ def fit_surface(
             the widest angular gap of the data, closed below 10°).
         n_ctrl_u, n_ctrl_v: the initial net (periodic: distinct control rows);
             ``max_ctrl_u/v`` cap refinement.
-        tol_mm, tol_measure, min_cell_points: the refinement criterion per knot cell.
+        tol_mm, tol_measure, min_cell_points, significance: the refinement criterion per
+            knot cell (module docstring); ``converged`` = no cell over it.
         smoothing: thin-plate weight relative to the data term (dimensionless, ≥ 0).
         param_correction: (project, solve) rounds per iteration; ``gn_steps``:
             Gauss-Newton steps per projection.
@@ -238,5 +257,5 @@ def fit_surface(
         degree_v=degree_v, n_ctrl_u=n_ctrl_u, n_ctrl_v=n_ctrl_v, max_ctrl_u=max_ctrl_u,
         max_ctrl_v=max_ctrl_v, tol_mm=tol_mm, tol_measure=tol_measure, smoothing=smoothing,
         param_correction=param_correction, gn_steps=gn_steps, max_iterations=max_iterations,
-        min_cell_points=min_cell_points, progress=progress,
+        min_cell_points=min_cell_points, significance=significance, progress=progress,
     )

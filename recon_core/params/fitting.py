@@ -92,6 +92,11 @@ class SurfaceFitParams(BaseModel):
         le=100000,
         description="cells with fewer points are not judged (rms measure; count)",
     )
+    significance: float = Field(
+        3.0, ge=0.0, le=10.0,
+        description="rms measure: a cell is over tol_mm only if its RMS minus this many standard "
+        "errors (rms / sqrt(2 n)) is (dimensionless; 0 = plain comparison)",
+    )
     smoothing: float = Field(
         1e-3,
         ge=0.0,

@@ -18,7 +18,7 @@ def test_defaults_match_the_algorithms():
     s = inspect.signature(fit_surface).parameters
     for name in ("degree_u", "degree_v", "max_ctrl_u", "max_ctrl_v", "tol_mm", "tol_measure",
                  "min_cell_points", "smoothing", "param_correction", "gn_steps", "max_iterations",
-                 "periodic_u"):
+                 "periodic_u", "significance"):
         assert getattr(p.surface, name) == s[name].default, name
     assert p.surface.n_ctrl_u_init == s["n_ctrl_u"].default
     k = inspect.signature(skin_sections).parameters

@@ -82,3 +82,29 @@ def test_skinning_refuses_bad_sections():
         skin_sections([secs[0], secs[0]])  # coincident sections
     with pytest.raises(ParameterError):
         skin_sections(secs, n_ctrl_v=9)
+
+
+def test_closed_sections_skin_a_closed_surface():
+    """Elliptical sections of a tapering tube (blade-like loft), seams on one edge."""
+    rng = np.random.default_rng(43)
+    zs = np.linspace(0, 400, 9)
+
+    def ab(z):
+        return 120 - 0.15 * z, 30 - 0.03 * z
+
+    secs = []
+    for z in zs:
+        a, b = ab(z)
+        t = np.sort(rng.uniform(0, 2 * np.pi, 800))
+        t[0] = 0.0
+        secs.append(np.c_[a * np.cos(t), b * np.sin(t), np.full(t.size, z)])
+    fit = skin_sections(secs, tol_mm=0.02, closed=True)
+    assert fit.periodic_u and fit.converged and fit.max_mm <= 0.02
+    S = surface_eval(fit.arrays, *dense_grid(200))[:, 0]
+    a, b = ab(S[:, 2])
+    # radial-ish error of the loft against the ellipses at the same height
+    err = (np.hypot(S[:, 0] / a, S[:, 1] / b) - 1.0) * b
+    assert np.abs(err).max() < 0.05
+    np.testing.assert_allclose(fit.arrays.ctrl[0], fit.arrays.ctrl[-1], atol=1e-9)
+    with pytest.raises(ParameterError):
+        skin_sections([secs[0], secs[1][::-1], secs[2]], closed=True)

@@ -231,3 +231,17 @@ def test_bad_input_is_refused():
     with pytest.raises(ParameterError):
         fit_cylinder(pts, axis_dir=np.zeros(3))
     assert isinstance(fit_cylinder(_hub(5000, 0.1, 39)[0]), CylinderBase)
+
+
+def test_noise_alone_does_not_drive_refinement():
+    """Tolerance just above the noise: the significance test stops at the first net, the
+    plain comparison chases the noise (some of 400 cell RMS values exceed 1.03σ)."""
+    rng = np.random.default_rng(40)
+    x, y = rng.uniform(0, 1000, 100_000), rng.uniform(0, 800, 100_000)
+    pts = np.c_[x, y, 0.05 * x + 20 * np.sin(y / 300) + rng.normal(0, 0.3, x.size)]
+    kw = dict(base=PlaneBase(np.zeros(3), np.array([1.0, 0, 0]), np.array([0, 1.0, 0])),
+              tol_mm=0.31, n_ctrl_u=23, n_ctrl_v=23, max_iterations=2)
+    fit = fit_surface(pts, **kw)
+    assert fit.converged and len(fit.history) == 1
+    plain = fit_surface(pts, significance=0.0, **kw)
+    assert not plain.converged and plain.history[-1][0] > 23
