@@ -7,6 +7,7 @@ from recon_core.deviation import (
     load_reference_mesh,
     mesh_deviation_report,
     project_on_mesh,
+    project_points,
     reference_deviation_report,
 )
 from recon_core.errors import ParameterError, ScanReadError
@@ -175,3 +176,45 @@ def test_step_reference_exact_foot_points(tmp_path):
     s = np.sign(rep.distances) * np.sign(expect)
     assert abs(s[:n].sum()) == n and abs(s[n:].sum()) == n
     np.testing.assert_array_equal(rep.patch, np.r_[np.zeros(n), np.ones(n)])
+
+
+@pytest.mark.slow
+def test_trimmed_step_falls_back_to_the_tessellation_where_trimmed_away(tmp_path):
+    """A propeller hub + blade, trimmed and joined (recon_core.export): near the kept
+    faces the distances are the exact B-spline ones; near the blade root that was cut
+    away inside the hub, the untrimmed carrier would claim ~1 mm, the report says
+    what the trimmed model says (its tessellation)."""
+    trimming = pytest.importorskip("recon_core.export.trimming")
+    step_iges = pytest.importorskip("recon_core.export.step_iges")
+    geometry = pytest.importorskip("tests.core.test_export_geometry")
+    patches = [("hub", geometry.cylinder()), ("blade", geometry.blade())]
+    path = tmp_path / "propeller.step"
+    step_iges.write_step(path, trimming.trim_and_join(patches, tolerance_mm=0.1))
+    rng = np.random.default_rng(26)
+    blade = patches[1][1]
+    r0, r1 = 30.0, 200.0
+
+    def near_blade(r_lo, r_hi, n, off):
+        u = rng.uniform(0, 1, n)
+        v = (rng.uniform(r_lo, r_hi, n) - r0) / (r1 - r0)
+        d = blade.derivatives(u, v, 1)
+        nrm = np.cross(d[:, 1, 0], d[:, 0, 1])
+        nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+        return d[:, 0, 0] + rng.uniform(-off, off, n)[:, None] * nrm
+
+    kept = near_blade(80, 190, 2000, 2.0)
+    cut = near_blade(36, 42, 300, 1.0)  # the root inside the hub, removed by the trim
+    params = DeviationParams(cad_deflection_mm=0.05)
+    rep = reference_deviation_report(np.r_[kept, cut], path, params)
+    carrier = project_points(np.r_[kept, cut], [s for _, s in patches])
+    np.testing.assert_allclose(
+        np.abs(rep.distances[:2000]), np.abs(carrier.distance[:2000]), atol=1e-8
+    )
+    assert rep.meta["mesh_count"] >= 300 and rep.surface_error_mm == 0.05
+    assert np.abs(carrier.distance[2000:]).max() < 1.5  # what the carrier would say
+    # the trimmed model (hub wall, kept blade) is farther than the removed root surface
+    assert np.abs(rep.distances[2000:]).min() > 2.5
+    from recon_core.export import read_cad_mesh
+
+    ref = project_on_mesh(cut, read_cad_mesh(path, 0.05))
+    np.testing.assert_allclose(rep.distances[2000:], ref.distance, atol=1e-12)
