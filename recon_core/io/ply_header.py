@@ -89,14 +89,17 @@ class PlyHeader:
 
 def parse_header(buf: bytes | memoryview) -> PlyHeader:
     """Parse the header at the start of ``buf``; raise PlyFormatError when malformed."""
-    head = bytes(buf[:MAX_HEADER])
-    if not (head.startswith(b"ply\n") or head.startswith(b"ply\r\n")):
-        raise PlyFormatError("wrong magic: a PLY file starts with 'ply'")
     end = -1
-    for marker in (b"\nend_header\n", b"\nend_header\r\n", b"\rend_header\r\n"):
-        end = head.find(marker)
-        if end >= 0:
-            data_offset = end + len(marker)
+    for window in (1 << 12, 1 << 16, MAX_HEADER):  # headers are small: look close first
+        head = bytes(buf[:window])
+        if not (head.startswith(b"ply\n") or head.startswith(b"ply\r\n")):
+            raise PlyFormatError("wrong magic: a PLY file starts with 'ply'")
+        for marker in (b"\nend_header\n", b"\nend_header\r\n", b"\rend_header\r\n"):
+            end = head.find(marker)
+            if end >= 0:
+                data_offset = end + len(marker)
+                break
+        if end >= 0 or len(head) < window:
             break
     if end < 0:
         raise PlyFormatError("no 'end_header' line in the first 1 MiB")
