@@ -54,7 +54,7 @@ def attach_uploads(s: Session, storage: Storage, *, tenant_id: str, job_id: str,
         ups.append(up)
     for k, ((_, unit), up) in enumerate(zip(refs, ups, strict=True)):
         rel = input_rel(k, up.ext)
-        storage.copy(data_key(up.id), job_key(job_id, rel))
+        storage.copy(data_key(up.id, up.ext), job_key(job_id, rel))
         up.job_id = job_id
         specs.append(InputSpec(name=up.filename, path=rel, sha256=up.sha256, size=up.size,
                                unit=unit or up.unit))

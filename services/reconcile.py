@@ -36,6 +36,7 @@ from .models import Job, ServiceState, Step, Upload, WebhookDelivery, utcnow
 from .queue import WEBHOOK_TASK, send, send_steps
 from .settings import Settings
 from .storage import get_storage
+from .uploads import data_key
 
 log = logging.getLogger("hullscan.reconcile")
 
@@ -163,7 +164,7 @@ def _purge(settings: Settings, rep: ReconcileReport, now: dt.datetime) -> None:
             s.execute(delete(Job).where(Job.id == jid))
         rep.purged_jobs.append(jid)
     for up in expired_uploads:
-        storage.upload_abort(f"uploads/{up.id}/data", up.s3_upload_id)
+        storage.upload_abort(data_key(up.id, up.ext), up.s3_upload_id)
         storage.delete_prefix(f"uploads/{up.id}")
         with session_scope(url, write=True) as s:
             s.execute(delete(Upload).where(Upload.id == up.id))

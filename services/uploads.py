@@ -9,7 +9,7 @@ written in place at its offset; on S3 it becomes one part of a multipart upload
 
 The sha256 is kept up to date chunk by chunk in this process when chunks arrive in
 order (:class:`HashCache`); otherwise completion reads the data back to hash it.
-The client's file name is a display name only; data lives at ``uploads/<id>/data``.
+The client's file name is a display name only; data lives at ``uploads/<id>/data<ext>``.
 """
 
 from __future__ import annotations
@@ -69,8 +69,10 @@ def check_unit(unit: str | None, name: str) -> str | None:
     return unit
 
 
-def data_key(upload_id: str) -> str:
-    return f"uploads/{upload_id}/data"
+def data_key(upload_id: str, ext: str) -> str:
+    """The upload's object; the extension is kept because readers of text formats
+    (.xyz, .pts, .csv, .txt) have no magic bytes to go by."""
+    return f"uploads/{upload_id}/data{ext}"
 
 
 def chunk_min_bytes(settings: Settings, storage: Storage, size: int) -> int:
@@ -135,7 +137,7 @@ def create_upload(s: Session, settings: Settings, storage: Storage, *, tenant_id
                 expires_at=utcnow() + dt.timedelta(hours=settings.upload_ttl_h))
     s.add(up)
     s.flush()
-    up.s3_upload_id = storage.upload_begin(data_key(up.id))
+    up.s3_upload_id = storage.upload_begin(data_key(up.id, up.ext))
     HASHES.put(up.id, 0, hashlib.sha256())
     return up
 
@@ -191,7 +193,7 @@ def plan_chunk(up: Upload, settings: Settings, storage: Storage, content_range: 
         raise BadRequest(f"{up.filename}: chunks before the last must be at least "
                          f"{chunk_min_bytes(settings, storage, up.size)} bytes",
                          code="chunk_too_small")
-    return ChunkPlan(up.id, data_key(up.id), up.s3_upload_id, start, length, up.size,
+    return ChunkPlan(up.id, data_key(up.id, up.ext), up.s3_upload_id, start, length, up.size,
                      len(up.parts or []) + 1)
 
 
@@ -319,7 +321,7 @@ def complete_upload(s: Session, settings: Settings, storage: Storage, up: Upload
     if up.received != up.size:
         raise Conflict(f"{up.filename}: upload incomplete, {up.received} of {up.size} bytes "
                        "arrived", code="upload_incomplete", offset=up.received)
-    key = data_key(up.id)
+    key = data_key(up.id, up.ext)
     cached = HASHES.get(up.id, up.size)
     try:
         if isinstance(storage, LocalStorage):
@@ -357,7 +359,7 @@ def _check_digest(up: Upload, digest: str) -> None:
 
 
 def fail_upload(s: Session, storage: Storage, up: Upload, reason: str) -> None:
-    key = data_key(up.id)
+    key = data_key(up.id, up.ext)
     storage.upload_abort(key, up.s3_upload_id)
     storage.delete_prefix(f"uploads/{up.id}")
     HASHES.drop(up.id)

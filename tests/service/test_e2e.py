@@ -79,7 +79,7 @@ def test_end_to_end(profile: str, tmp_path: Path, request: Any,
                     propeller_scans: list[Path]) -> None:
     kw: dict[str, Any] = {}
     if profile == "production":
-        kw = dict(pg=request.getfixturevalue("pg_url"), redis=request.getfixturevalue(
+        kw = dict(pg=request.getfixturevalue("fresh_pg"), redis=request.getfixturevalue(
             "redis_url"), s3=request.getfixturevalue("s3_endpoint"),
             s3_chunk_min_bytes=64 << 10)
     stages = implemented_stages()

@@ -48,7 +48,7 @@ def test_resumable_upload_in_chunks(client: Any, key: str, settings: Settings) -
     assert r.status_code == 200, r.text
     done = r.json()
     assert done["status"] == "complete" and done["scan"] is not None
-    stored = Path(str(settings.storage_root)) / "uploads" / uid / "data"
+    stored = Path(str(settings.storage_root)) / "uploads" / uid / "data.ply"
     assert stored.read_bytes() == data
     # completing twice is harmless; sending more is a conflict
     assert client.post(f"/v1/uploads/{uid}/complete", headers=auth(key)).status_code == 200
