@@ -174,8 +174,10 @@ def main(argv=None) -> int:
     err_base = float(np.abs(d_base - d_exact).max())
     load1 = os.getloadavg()
 
-    med = {k: statistics.median(v) for k, v in
-           {"ours": t_ours, "seed": t_seed, "shuffled": t_shuf, "baseline": t_base}.items()}
+    med = {
+        k: statistics.median(v)
+        for k, v in {"ours": t_ours, "seed": t_seed, "shuffled": t_shuf, "baseline": t_base}.items()
+    }
     rows = [
         ("ours: seed + Newton (exact)", med["ours"], err_ours, len(t_ours)),
         ("ours, points in random order", med["shuffled"], err_shuf, 1),
@@ -186,25 +188,41 @@ def main(argv=None) -> int:
     print(f"{'method':42s} {'median s':>9s} {'max |d - d_exact| mm':>21s} {'runs':>5s}")
     for name, t, e, r in rows:
         print(f"{name:42s} {t:9.3f} {e:21.3e} {r:5d}")
-    print(f"speed-up over the baseline: {med['baseline'] / med['ours']:.1f}x; "
-          f"target <= 2 s: {'met' if med['ours'] <= 2.0 else 'NOT met'}")
-    print(f"evaluations per point: {np.bincount(pr.evaluations).tolist()}; "
-          f"converged {pr.converged.mean():.6f}; seed chord error {chord:.3f} mm; "
-          f"load average {load0[0]:.2f} -> {load1[0]:.2f}")
+    print(
+        f"speed-up over the baseline: {med['baseline'] / med['ours']:.1f}x; "
+        f"target <= 2 s: {'met' if med['ours'] <= 2.0 else 'NOT met'}"
+    )
+    print(
+        f"evaluations per point: {np.bincount(pr.evaluations).tolist()}; "
+        f"converged {pr.converged.mean():.6f}; seed chord error {chord:.3f} mm; "
+        f"load average {load0[0]:.2f} -> {load1[0]:.2f}"
+    )
 
     out = {
         "benchmark": "deviation",
         "date": datetime.now(UTC).isoformat(timespec="seconds"),
-        "machine": {"platform": platform.platform(), "python": platform.python_version(),
-                    "cpus": os.cpu_count(), "load_average_start": load0,
-                    "load_average_end": load1},
+        "machine": {
+            "platform": platform.platform(),
+            "python": platform.python_version(),
+            "cpus": os.cpu_count(),
+            "load_average_start": load0,
+            "load_average_end": load1,
+        },
         "points": N,
         "surface": "30x30 bicubic least-squares fit of a Wigley hull side, x + 200 m",
-        "times_s": {"ours": t_ours, "seed_only": t_seed, "ours_shuffled": t_shuf,
-                    "baseline": t_base},
+        "times_s": {
+            "ours": t_ours,
+            "seed_only": t_seed,
+            "ours_shuffled": t_shuf,
+            "baseline": t_base,
+        },
         "median_s": med,
-        "max_abs_error_mm": {"ours": err_ours, "ours_shuffled": err_shuf, "seed_only": err_seed,
-                             "baseline": err_base},
+        "max_abs_error_mm": {
+            "ours": err_ours,
+            "ours_shuffled": err_shuf,
+            "seed_only": err_seed,
+            "baseline": err_base,
+        },
         "speedup_vs_baseline": med["baseline"] / med["ours"],
         "target_s": 2.0,
         "target_met": med["ours"] <= 2.0,

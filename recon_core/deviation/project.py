@@ -4,10 +4,13 @@ The method, step by step (the helpers cite their sources):
 
 1. shift everything to a local origin (the control points' bounding-box centre):
    shipyard coordinates of 1e5 mm would otherwise cost five digits of S - P;
+   points that come in no spatial order are worked in voxel order (restored at
+   the end), which halves the time of the closest-triangle queries;
 2. convert every patch to per-span polynomials (:mod:`.evaluate`);
 3. tessellate all patches, find each point's closest triangle with Open3D, and
    interpolate (u, v) from the triangle's vertices (:mod:`.seed`);
-4. Newton's method on the exact patch (NURBS Book §6.1, :mod:`.newton`);
+4. Newton's method on the exact patch (NURBS Book §6.1, :mod:`.newton`); on a
+   polynomial patch its error bounds usually end it after the first step;
 5. several patches: each point first takes the patch of its closest triangle.
    Where its foot point lands on that patch's boundary (a seam, or beyond the
    surface), it is projected on every other patch as well (seeded from that

@@ -311,3 +311,15 @@ def test_scattered_input_order_gives_the_same_result():
     np.testing.assert_allclose(b.distance, a.distance[perm], atol=1e-12)
     np.testing.assert_allclose(b.foot, a.foot[perm], atol=1e-9)
     np.testing.assert_allclose(b.distance, d[perm], atol=1e-8)
+
+
+def test_progress_is_reported_and_can_cancel():
+    from recon_core.errors import CancelledError
+
+    plane = bilinear([0, 0, 0], [1000, 0, 0], [0, 1000, 0], [1000, 1000, 0])
+    P = np.random.default_rng(8).uniform(0, 1000, (5000, 3))
+    seen = []
+    project_points(P, plane, progress=lambda f, msg: seen.append(f))
+    assert seen[0] == 0.0 and seen[-1] == 1.0 and seen == sorted(seen)
+    with pytest.raises(CancelledError):
+        project_points(P, plane, progress=lambda f, msg: f < 0.5)
