@@ -310,3 +310,21 @@ def test_params_reject_out_of_range():
         MeshParams(depth_min=10, depth_max=8)
     with pytest.raises(pydantic.ValidationError):
         MeshParams(taubin_lambda=0.6, taubin_mu=-0.5)
+
+
+def test_filter_view_on_a_real_structured_scan(shared_data):
+    """The libE57 'pumpA' terrestrial scan (real, 1074 x 345 grid, ranges 2-5.4 m, in the
+    scanner's frame): no ground truth, so the checks are bounds. Measured: chord 2.3 %
+    (mostly mixed pixels on pipe edges, ε about 13 mm), local statistical 0.4 %."""
+    from recon_core.io import read_scan
+
+    path = shared_data / "e57_samples" / "pye57" / "pumpAVisualReferenceImage.e57"
+    view = read_scan(path)[0]
+    assert view.is_structured
+    out, reports = filter_view(view)
+    by_name = {r.name: r for r in reports}
+    assert 0.001 < by_name["chord_noise"].removed_fraction < 0.05
+    assert by_name["statistical_outliers"].removed_fraction < 0.02
+    assert 1.0 < by_name["chord_noise"].params["chord_tol_mm"] < 50.0
+    assert (np.einsum("ij,ij->i", out.normals, -out.points) > 0).all()
+    assert len(out) == len(view) - sum(r.n_removed for r in reports)
