@@ -23,7 +23,7 @@ class MeshParams(BaseModel):
         None, ge=4, le=14, description="octree depth; None = chosen from the point spacing"
     )
     depth_min: int = Field(6, ge=4, le=14, description="lowest depth chosen from the spacing")
-    depth_max: int = Field(11, ge=4, le=14, description="highest depth chosen from the spacing")
+    depth_max: int = Field(10, ge=4, le=14, description="highest depth chosen from the spacing")
     cell_spacings: float = Field(
         1.0, gt=0.1, le=100.0, description="target finest cell edge in point spacings"
     )
