@@ -13,9 +13,12 @@ known offsets d ~ N(0, 2 mm), so d_exact is known for every point. In one proces
 * baseline: a cKDTree on a 300 x 300 sample grid for the seed, then 5 Gauss-Newton
   steps with the generic evaluator ``SurfaceArrays.derivatives`` (A2.3 + A3.6).
 
-Each is timed ``--repeats`` times (median reported; the baseline ``--baseline-repeats``
-times, it takes ~10 s) and its accuracy is max |d - d_exact|. Also one run of ours on
-the points in random order (the seed query is slower without spatial coherence).
+Each runs ``--repeats`` times, interleaved (one run of each per round, so that the
+load of a shared machine hits all alike), the baseline in the first
+``--baseline-repeats`` rounds only (~10 s each). Reported: medians of wall time and
+of process CPU time (steadier when other jobs share the cores; Open3D's query uses
+both), the speed-up (of the medians and per round), and max |d - d_exact|. Also one
+run of ours on the points in random order (worked in voxel order inside).
 
 Usage::
 
@@ -38,15 +41,6 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def _timed(fn, repeats):
-    times, out = [], None
-    for _ in range(repeats):
-        t = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t)
-    return times, out
 
 
 def fitted_wigley(np, n_ctrl: int = 30):
@@ -141,6 +135,14 @@ def seed_only(np, surf, P, budget=200_000):
     return ((P - shift - q) * n).sum(1), len(tess.triangles), tess.chord_error_mm
 
 
+def _run(fn, wall: list, cpu: list):
+    c, t = time.process_time(), time.perf_counter()
+    out = fn()
+    wall.append(time.perf_counter() - t)
+    cpu.append(time.process_time() - c)
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--points", type=int, default=1_000_000)
@@ -159,43 +161,52 @@ def main(argv=None) -> int:
     surf = fitted_wigley(np)
     P, d_exact = scan_points(np, surf, args.points, rng)
     N = len(P)
+    perm = rng.permutation(N)
     project_points(P[:1000], surf)  # warm-up: imports, Open3D initialisation
 
-    t_ours, pr = _timed(lambda: project_points(P, surf), args.repeats)
-    err_ours = float(np.abs(pr.distance - d_exact).max())
-    t_seed, (d_seed, n_tri, chord) = _timed(lambda: seed_only(np, surf, P), args.repeats)
-    err_seed = float(np.abs(d_seed - d_exact).max())
-    perm = rng.permutation(N)
-    t_shuf, pr_s = _timed(lambda: project_points(P[perm], surf), 1)
-    err_shuf = float(np.abs(pr_s.distance - d_exact[perm]).max())
-    t_base, d_base = _timed(
-        lambda: baseline_kdtree_gauss_newton(np, surf, P), args.baseline_repeats
-    )
-    err_base = float(np.abs(d_base - d_exact).max())
-    load1 = os.getloadavg()
-
-    med = {
-        k: statistics.median(v)
-        for k, v in {"ours": t_ours, "seed": t_seed, "shuffled": t_shuf, "baseline": t_base}.items()
+    # interleaved rounds, so that the load of a shared machine hits every method alike
+    keys = ("ours", "shuffled", "seed", "baseline")
+    wall: dict[str, list[float]] = {k: [] for k in keys}
+    cpu: dict[str, list[float]] = {k: [] for k in keys}
+    ratios = []
+    for k in range(args.repeats):
+        pr = _run(lambda: project_points(P, surf), wall["ours"], cpu["ours"])
+        d_seed, n_tri, chord = _run(lambda: seed_only(np, surf, P), wall["seed"], cpu["seed"])
+        if k == 0:
+            pr_s = _run(lambda: project_points(P[perm], surf), wall["shuffled"], cpu["shuffled"])
+        if k < args.baseline_repeats:
+            d_base = _run(
+                lambda: baseline_kdtree_gauss_newton(np, surf, P), wall["baseline"], cpu["baseline"]
+            )
+            ratios.append(wall["baseline"][-1] / wall["ours"][-1])
+    err = {
+        "ours": float(np.abs(pr.distance - d_exact).max()),
+        "shuffled": float(np.abs(pr_s.distance - d_exact[perm]).max()),
+        "seed": float(np.abs(d_seed - d_exact).max()),
+        "baseline": float(np.abs(d_base - d_exact).max()),
     }
-    rows = [
-        ("ours: seed + Newton (exact)", med["ours"], err_ours, len(t_ours)),
-        ("ours, points in random order", med["shuffled"], err_shuf, 1),
-        (f"Open3D closest point, {n_tri} triangles", med["seed"], err_seed, len(t_seed)),
-        ("baseline: cKDTree + 5 Gauss-Newton", med["baseline"], err_base, len(t_base)),
-    ]
+    load1 = os.getloadavg()
+    med = {k: statistics.median(v) for k, v in wall.items()}
+    med_cpu = {k: statistics.median(v) for k, v in cpu.items()}
+    names = {
+        "ours": "ours: seed + Newton (exact)",
+        "shuffled": "ours, points in random order",
+        "seed": f"Open3D closest point, {n_tri} triangles",
+        "baseline": "baseline: cKDTree + 5 Gauss-Newton",
+    }
     print(f"deviation of {N} points against a 30 x 30 bicubic (Wigley hull side, x + 200 m)")
-    print(f"{'method':42s} {'median s':>9s} {'max |d - d_exact| mm':>21s} {'runs':>5s}")
-    for name, t, e, r in rows:
-        print(f"{name:42s} {t:9.3f} {e:21.3e} {r:5d}")
+    print(f"{'method':42s} {'wall s':>8s} {'cpu s':>8s} {'max |d - d_exact| mm':>21s} {'runs':>5s}")
+    for k in keys:
+        print(f"{names[k]:42s} {med[k]:8.3f} {med_cpu[k]:8.3f} {err[k]:21.3e} {len(wall[k]):5d}")
     print(
-        f"speed-up over the baseline: {med['baseline'] / med['ours']:.1f}x; "
-        f"target <= 2 s: {'met' if med['ours'] <= 2.0 else 'NOT met'}"
+        f"speed-up over the baseline: {med['baseline'] / med['ours']:.1f}x (medians), "
+        f"{statistics.median(ratios):.1f}x (median of paired rounds); "
+        f"target <= 2 s: {'met' if med['ours'] <= 2.0 else 'NOT met'} (wall)"
     )
     print(
         f"evaluations per point: {np.bincount(pr.evaluations).tolist()}; "
         f"converged {pr.converged.mean():.6f}; seed chord error {chord:.3f} mm; "
-        f"load average {load0[0]:.2f} -> {load1[0]:.2f}"
+        f"load average {load0[0]:.2f} -> {load1[0]:.2f} on {os.cpu_count()} cores"
     )
 
     out = {
@@ -210,20 +221,13 @@ def main(argv=None) -> int:
         },
         "points": N,
         "surface": "30x30 bicubic least-squares fit of a Wigley hull side, x + 200 m",
-        "times_s": {
-            "ours": t_ours,
-            "seed_only": t_seed,
-            "ours_shuffled": t_shuf,
-            "baseline": t_base,
-        },
-        "median_s": med,
-        "max_abs_error_mm": {
-            "ours": err_ours,
-            "ours_shuffled": err_shuf,
-            "seed_only": err_seed,
-            "baseline": err_base,
-        },
-        "speedup_vs_baseline": med["baseline"] / med["ours"],
+        "wall_s": wall,
+        "cpu_s": cpu,
+        "median_wall_s": med,
+        "median_cpu_s": med_cpu,
+        "max_abs_error_mm": err,
+        "speedup_vs_baseline_medians": med["baseline"] / med["ours"],
+        "speedup_paired_rounds": ratios,
         "target_s": 2.0,
         "target_met": med["ours"] <= 2.0,
         "evaluations_histogram": np.bincount(pr.evaluations).tolist(),
