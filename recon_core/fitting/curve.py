@@ -217,7 +217,7 @@ def fit_curves_common(
         if split.size == 0 or it == max_iterations:
             break
         # where to split: the median of the parameters of all sections in the span
-        new = span_split_points(brk[:-1], brk[1:], u, span_of, split)
+        new = span_split_points(brk[:-1], brk[1:], u, split)
         lay = KnotLayout(p, closed, split_spans(lay.knots, new))
 
     bounds = np.concatenate([[0], np.cumsum(sizes)])

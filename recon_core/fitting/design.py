@@ -8,10 +8,11 @@ column ``i * n_v + j``, geomdl's order), the control points solve
 Direct assembly (:func:`assemble_normal_equations`): a row of a tensor-product ``A``
 has ``(p+1)(q+1)`` non-zeros (16 for bicubic) whose column indices depend only on
 the knot cell ``(span_u, span_v)`` of the point. Points are grouped by cell (one
-integer sort); per cell, ``B_cᵀB_c`` and ``B_cᵀZ_c`` are a dense (16 × n_c)(n_c × 16)
-product each, and the cell blocks are scattered into the (n_u n_v)² matrix. The
-work is the same 256 multiply-adds per point as ``A.T @ A``, but as a few hundred
-BLAS calls instead of a sparse-sparse product (bench/bench_fitting.py: ~10x).
+radix sort of 16-bit cell keys); per cell, ``B_cᵀ[B_c | Z_c]`` is one dense
+(16 × n_c)(n_c × 19) product, and the cell blocks are scattered into the
+(n_u n_v)² matrix. The work is the same 256 multiply-adds per point as ``A.T @ A``,
+but as a few hundred BLAS calls instead of a sparse-sparse product
+(bench/bench_fitting.py, 1 M points, 30 × 30: ~10x faster, same solution to 1e-9 mm).
 
 Periodic ``u`` (a closed hub): the extended basis ``m + p`` functions act on control
 rows ``i mod m``; the column indices wrap, the assembly is otherwise the same.

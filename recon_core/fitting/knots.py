@@ -184,13 +184,13 @@ def split_spans(knots: np.ndarray, new_knots: np.ndarray) -> np.ndarray:
 
 
 def span_split_points(
-    span_lo: np.ndarray, span_hi: np.ndarray, params: np.ndarray, span_of: np.ndarray,
-    spans: np.ndarray, at: str = "median",
+    span_lo: np.ndarray, span_hi: np.ndarray, params: np.ndarray, spans: np.ndarray,
+    at: str = "median",
 ) -> np.ndarray:
     """Where to split each span in ``spans``: the median data parameter or the midpoint.
 
-    ``span_lo/hi`` (S,) are the span ends of every span index, ``span_of`` (N,) the
-    span of every parameter. The median keeps data on both sides of the new knot
+    ``span_lo/hi`` (S,) are the span ends of every span index, ``params`` (N,) the
+    data parameters (any order). The median keeps data on both sides of the new knot
     (the Schoenberg-Whitney condition of unregularised least squares); a median on or
     too near a span end falls back to the midpoint.
     """
@@ -198,13 +198,10 @@ def span_split_points(
     mid = 0.5 * (lo + hi)
     if at == "midpoint" or params.size == 0:
         return mid
-    order = np.lexsort((params, span_of))
-    sorted_span = span_of[order]
-    first = np.searchsorted(sorted_span, spans, side="left")
-    last = np.searchsorted(sorted_span, spans, side="right")
-    count = last - first
-    med_idx = np.clip(first + count // 2, 0, params.size - 1)
-    med = np.where(count > 0, params[order][med_idx], mid)
+    s = np.sort(params)  # spans are intervals of the parameter: one sort serves all
+    first = np.searchsorted(s, lo, side="left")
+    count = np.searchsorted(s, hi, side="left") - first
+    med = np.where(count > 0, s[np.clip(first + count // 2, 0, s.size - 1)], mid)
     margin = 0.1 * (hi - lo)
     ok = (med > lo + margin) & (med < hi - margin)
     return np.where(ok, med, mid)

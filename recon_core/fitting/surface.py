@@ -128,13 +128,13 @@ def _cell_stats(cell: np.ndarray, d: np.ndarray, n_cells: int, measure: str, min
     return np.where(judged, stat, 0.0)
 
 
-def _refine(lay: KnotLayout, span_of: np.ndarray, params: np.ndarray, bad_spans: np.ndarray,
-            score: np.ndarray, budget: int) -> KnotLayout | None:
+def _refine(lay: KnotLayout, params: np.ndarray, bad_spans: np.ndarray, score: np.ndarray,
+            budget: int) -> KnotLayout | None:
     if budget <= 0 or bad_spans.size == 0:
         return None
     pick = bad_spans[np.argsort(-score[bad_spans], kind="stable")][:budget]
     brk = lay.breaks
-    new = span_split_points(brk[:-1], brk[1:], params, span_of, pick)
+    new = span_split_points(brk[:-1], brk[1:], params, pick)
     return KnotLayout(lay.degree, lay.closed, split_spans(lay.knots, new))
 
 
@@ -205,8 +205,8 @@ def fit_surface_uv(
         if it == max_iterations:
             break
         score_u, score_v = stat.max(axis=1), stat.max(axis=0)
-        new_u = _refine(lay_u, su, u, np.flatnonzero(score_u > tol_mm), score_u, max_ctrl_u - lay_u.n_ctrl)
-        new_v = _refine(lay_v, sv, v, np.flatnonzero(score_v > tol_mm), score_v, max_ctrl_v - lay_v.n_ctrl)
+        new_u = _refine(lay_u, u, np.flatnonzero(score_u > tol_mm), score_u, max_ctrl_u - lay_u.n_ctrl)
+        new_v = _refine(lay_v, v, np.flatnonzero(score_v > tol_mm), score_v, max_ctrl_v - lay_v.n_ctrl)
         if new_u is None and new_v is None:
             break
         lay_u = new_u or lay_u
