@@ -10,6 +10,7 @@ from typing import Annotated
 
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
+from starlette.concurrency import run_in_threadpool
 
 from services.db import session_scope
 from services.errors import ServiceError
@@ -22,14 +23,14 @@ class Unauthorized(ServiceError):
     status, code = 401, "unauthorized"
 
 
-def get_app_settings(request: Request) -> Settings:
+async def get_app_settings(request: Request) -> Settings:
     return request.app.state.settings  # type: ignore[no-any-return]
 
 
 SettingsDep = Annotated[Settings, Depends(get_app_settings)]
 
 
-def get_app_storage(request: Request) -> Storage:
+async def get_app_storage(request: Request) -> Storage:
     return get_storage(request.app.state.settings)
 
 
@@ -69,20 +70,25 @@ class _KeyCache:
 KEYS = _KeyCache()
 
 
-def current_tenant(request: Request, settings: SettingsDep,
-                   cred: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]
-                   ) -> TenantCtx:
+def _lookup(settings: Settings, key: str) -> TenantCtx:
+    with session_scope(str(settings.database_url)) as s:
+        t = authenticate(s, settings, key)
+        if t is None:
+            raise Unauthorized("invalid or revoked API key")
+        return TenantCtx(t.id, t.name)
+
+
+async def current_tenant(request: Request, settings: SettingsDep,
+                         cred: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]
+                         ) -> TenantCtx:
+    """The key's tenant; a cache hit costs no thread hop and no query."""
     if cred is None or cred.scheme.lower() != "bearer" or not cred.credentials:
         raise Unauthorized("missing Authorization: Bearer <API key>")
     digest = hashlib.sha256(cred.credentials.encode()).hexdigest()
     cached = KEYS.get(digest)
     if cached is not None:
         return cached
-    with session_scope(str(settings.database_url)) as s:
-        t = authenticate(s, settings, cred.credentials)
-        if t is None:
-            raise Unauthorized("invalid or revoked API key")
-        ctx = TenantCtx(t.id, t.name)
+    ctx = await run_in_threadpool(_lookup, settings, cred.credentials)
     KEYS.put(digest, ctx)
     return ctx
 

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+from typing import Any
 from urllib.parse import quote
 
-from services.jobs import job_progress
-from services.models import Artifact, Job, Upload, WebhookDelivery
+from services.jobs import JobRows, job_progress
+from services.models import Upload, WebhookDelivery
 from services.settings import Settings
 from services.storage import Storage
 from services.uploads import chunk_min_bytes
@@ -31,31 +32,30 @@ def upload_public(up: Upload, settings: Settings, storage: Storage) -> UploadPub
         expires_at=up.expires_at)
 
 
-def artifact_public(job_id: str, a: Artifact) -> ArtifactPublic:
+def artifact_public(job_id: str, a: Any) -> ArtifactPublic:
     return ArtifactPublic(name=a.name, size=a.size, sha256=a.sha256, media_type=a.media_type,
-                          stage=a.stage,  # type: ignore[arg-type]
-                          url=f"/v1/jobs/{job_id}/artifacts/{quote(a.name)}")
+                          stage=a.stage, url=f"/v1/jobs/{job_id}/artifacts/{quote(a.name)}")
 
 
-def job_public(job: Job) -> JobPublic:
+def job_public(rows: JobRows) -> JobPublic:
+    job = rows.job
     base = f"/v1/jobs/{job.id}"
     return JobPublic(
-        id=job.id, status=job.status,  # type: ignore[arg-type]
-        run=job.run, current_stage=job.current_stage,  # type: ignore[arg-type]
-        progress=job_progress(job),
+        id=job.id, status=job.status, run=job.run, current_stage=job.current_stage,
+        progress=job_progress(job, rows.stages),
         error=JobError(code=job.error_code, message=job.error_message or "")
         if job.error_code else None,
         created_at=job.created_at, started_at=job.started_at, finished_at=job.finished_at,
         updated_at=job.updated_at, params=job.params, callback_url=job.callback_url,
-        stages=[StagePublic(name=st.name, status=st.status,  # type: ignore[arg-type]
+        stages=[StagePublic(name=st.name, status=st.status,
                             progress=1.0 if st.status == "succeeded" else
                             min(max(st.progress, 0.0), 1.0),
                             message=st.message, started_at=st.started_at,
                             finished_at=st.finished_at, seconds=st.seconds)
-                for st in job.stages],
+                for st in rows.stages],
         inputs=[InputPublic(name=i.name, sha256=i.sha256, size=i.size, unit=i.unit)
-                for i in job.inputs],
-        artifacts=[artifact_public(job.id, a) for a in job.artifacts],
+                for i in rows.inputs],
+        artifacts=[artifact_public(job.id, a) for a in rows.artifacts],
         links={"self": base, "events": f"{base}/events", "report": f"{base}/report",
                "artifacts": f"{base}/artifacts", "cancel": f"{base}/cancel",
                "restart": f"{base}/restart"})

@@ -180,12 +180,12 @@ def delete_job(s: Session, job: Job) -> None:
     s.execute(delete(Upload).where(Upload.job_id == job.id))
 
 
-def job_progress(job: Job) -> float:
+def job_progress(job: Any, stages: list[Any]) -> float:
     """Overall progress of the current run: the mean over the stages it runs."""
     todo = stages_between(job.start_stage, job.until_stage)
     if job.status == "succeeded":
         return 1.0
-    by_name = {st.name: st for st in job.stages}
+    by_name = {st.name: st for st in stages}
     total = 0.0
     for name in todo:
         st = by_name.get(name)
@@ -193,6 +193,42 @@ def job_progress(job: Job) -> float:
             continue
         total += 1.0 if st.status == "succeeded" else min(max(st.progress, 0.0), 1.0)
     return round(total / max(len(todo), 1), 4)
+
+
+@dataclass(frozen=True)
+class JobRows:
+    """A job and its stages, inputs and artifacts as plain rows (attribute access)."""
+
+    job: Any
+    stages: list[Any]
+    inputs: list[Any]
+    artifacts: list[Any]
+
+
+def load_job_rows(s: Session, job_ids: list[str],
+                  tenant_id: str | None = None) -> dict[str, JobRows]:
+    """The read path of the API: four Core queries for any number of jobs, no ORM
+    objects (several times cheaper than loading the relationships). Deleted jobs and,
+    with ``tenant_id``, other tenants' jobs are left out."""
+    if not job_ids:
+        return {}
+    jt, st, it, at = (Job.__table__, StageRun.__table__, JobInput.__table__,
+                      Artifact.__table__)
+    q = select(jt).where(jt.c.id.in_(job_ids), jt.c.deleted_at.is_(None))
+    if tenant_id is not None:
+        q = q.where(jt.c.tenant_id == tenant_id)
+    jobs = {r.id: r for r in s.execute(q)}
+    if not jobs:
+        return {}
+    ids = list(jobs)
+    parts: dict[str, dict[str, list[Any]]] = {i: {"s": [], "i": [], "a": []} for i in ids}
+    for r in s.execute(select(st).where(st.c.job_id.in_(ids)).order_by(st.c.position)):
+        parts[r.job_id]["s"].append(r)
+    for r in s.execute(select(it).where(it.c.job_id.in_(ids)).order_by(it.c.position)):
+        parts[r.job_id]["i"].append(r)
+    for r in s.execute(select(at).where(at.c.job_id.in_(ids)).order_by(at.c.name)):
+        parts[r.job_id]["a"].append(r)
+    return {i: JobRows(jobs[i], parts[i]["s"], parts[i]["i"], parts[i]["a"]) for i in ids}
 
 
 def list_jobs(s: Session, tenant_id: str, *, status: str | None, limit: int,

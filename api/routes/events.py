@@ -17,15 +17,12 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Query, Request
 from fastapi.responses import StreamingResponse
-from sqlalchemy import select
-from sqlalchemy.orm import selectinload
 from starlette.concurrency import run_in_threadpool
 
 from services.db import session_scope
 from services.errors import NotFound
 from services.events import channel
-from services.jobs import TERMINAL, get_job
-from services.models import Job
+from services.jobs import TERMINAL, load_job_rows
 from services.settings import Settings
 
 from ..deps import SettingsDep, TenantCtx, TenantDep
@@ -40,12 +37,8 @@ KEEPALIVE_S = 15.0
 
 def _snapshot(settings: Settings, tenant: TenantCtx, job_id: str) -> dict[str, Any] | None:
     with session_scope(str(settings.database_url)) as s:
-        if get_job(s, tenant.id, job_id) is None:
-            return None
-        j = s.scalar(select(Job).where(Job.id == job_id).options(
-            selectinload(Job.stages), selectinload(Job.inputs), selectinload(Job.artifacts)))
-        assert j is not None
-        return job_public(j).model_dump(mode="json")
+        rows = load_job_rows(s, [job_id], tenant.id).get(job_id)
+        return None if rows is None else job_public(rows).model_dump(mode="json")
 
 
 def _sse(event: str, data: Any, eid: str | None = None) -> bytes:

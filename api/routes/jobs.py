@@ -16,7 +16,7 @@ from fastapi import APIRouter, Header, Query, Request, Response
 from pydantic import ValidationError
 from sqlalchemy import select
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session, selectinload
+from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 
@@ -40,6 +40,7 @@ from services.jobs import (
     find_idempotent,
     get_job,
     list_jobs,
+    load_job_rows,
     restart_job,
 )
 from services.models import Job, WebhookDelivery, new_id
@@ -104,12 +105,12 @@ def _load(s: Session, tenant: TenantCtx, job_id: str) -> Job:
     return j
 
 
-def _public(s: Session, job_id: str) -> JobPublic:
-    s.expire_all()
-    j = s.scalar(select(Job).where(Job.id == job_id).options(
-        selectinload(Job.stages), selectinload(Job.inputs), selectinload(Job.artifacts)))
-    assert j is not None
-    return job_public(j)
+def _public(s: Session, job_id: str, tenant_id: str | None = None) -> JobPublic:
+    s.flush()
+    rows = load_job_rows(s, [job_id], tenant_id).get(job_id)
+    if rows is None:
+        raise NotFound(f"job {job_id} not found")
+    return job_public(rows)
 
 
 def _replay(s: Session, tenant: TenantCtx, key: str, fingerprint: str) -> JobPublic | None:
@@ -344,9 +345,8 @@ def list_(tenant: TenantDep, settings: SettingsDep,
     with session_scope(str(settings.database_url)) as s:
         jobs = list_jobs(s, tenant.id, status=status, limit=limit + 1, cursor=cur)
         ids = [j.id for j in jobs[:limit]]
-        full = {j.id: j for j in s.scalars(select(Job).where(Job.id.in_(ids)).options(
-            selectinload(Job.stages), selectinload(Job.inputs), selectinload(Job.artifacts)))}
-        items = [job_public(full[i]) for i in ids]
+        full = load_job_rows(s, ids, tenant.id)
+        items = [job_public(full[i]) for i in ids if i in full]
         nxt = _encode_cursor(jobs[limit - 1]) if len(jobs) > limit else None
     return JobsPublic(items=items, next_cursor=nxt)
 
@@ -354,8 +354,7 @@ def list_(tenant: TenantDep, settings: SettingsDep,
 @router.get("/{job_id}", response_model=JobPublic, summary="Job status, stages, artifacts")
 def get(job_id: str, tenant: TenantDep, settings: SettingsDep) -> JobPublic:
     with session_scope(str(settings.database_url)) as s:
-        _load(s, tenant, job_id)
-        return _public(s, job_id)
+        return _public(s, job_id, tenant.id)
 
 
 @router.post("/{job_id}/cancel", status_code=202, response_model=JobPublic,

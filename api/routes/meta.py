@@ -47,7 +47,7 @@ def tenant(t: TenantDep, settings: SettingsDep) -> TenantPublic:
 
 
 @router.get("/healthz", response_model=Health, tags=["health"], summary="The process is up")
-def healthz() -> Health:
+async def healthz() -> Health:
     return Health(status="ok")
 
 

@@ -29,7 +29,7 @@ from ..views import upload_public
 
 router = APIRouter(prefix="/v1/uploads", tags=["uploads"], responses=ERROR_RESPONSES)
 
-BATCH = 1 << 20
+BATCH = 4 << 20
 
 
 def _get(s, tenant: TenantCtx, upload_id: str, lock: bool = False) -> Upload:  # noqa: ANN001
