@@ -95,12 +95,14 @@ def _solve_all(Q: np.ndarray, sec: np.ndarray, u: np.ndarray, K: int, lay: KnotL
 
 def _check_knots(knots: np.ndarray, p: int, closed: bool) -> np.ndarray:
     k = np.asarray(knots, dtype=float)
-    ok = k.ndim == 1 and np.all(np.isfinite(k)) and np.all(np.diff(k) >= 0)
+    ok = bool(k.ndim == 1 and np.all(np.isfinite(k)) and np.all(np.diff(k) >= 0))
     if closed:
-        ok = ok and k.size >= p + 2 and k[0] == 0.0 and k[-1] == 1.0 and np.all(np.diff(k) > 0)
+        ok = ok and k.size >= p + 2 and k[0] == 0.0 and k[-1] == 1.0 and bool(np.all(np.diff(k) > 0))
     else:
-        ok = ok and k.size >= 2 * p + 2 and np.all(k[: p + 1] == 0.0) and np.all(k[-p - 1 :] == 1.0)
-        ok = ok and (k.size == 2 * p + 2 or np.max(np.unique(k[p + 1 : -p - 1], return_counts=True)[1]) <= p)
+        ok = ok and k.size >= 2 * p + 2
+        ok = ok and bool(np.all(k[: p + 1] == 0.0) and np.all(k[-p - 1 :] == 1.0))
+        ok = ok and (k.size == 2 * p + 2
+                     or int(np.max(np.unique(k[p + 1 : -p - 1], return_counts=True)[1])) <= p)
     if not ok:
         raise ParameterError("knots must be clamped on [0, 1] (closed: breakpoints 0 < ... < 1)")
     return k

@@ -87,8 +87,8 @@ def seed_on_surface(surf: SurfaceArrays, points: np.ndarray, grid: int | None = 
     nu, nv = surf.ctrl.shape[:2]
     gu = grid or int(np.clip(4 * nu, 40, 400))
     gv = grid or int(np.clip(4 * nv, 40, 400))
-    uu, vv = np.meshgrid(np.linspace(u0, u1, gu), np.linspace(v0, v1, gv), indexing="ij")
-    uu, vv = uu.ravel(), vv.ravel()
+    gridu, gridv = np.meshgrid(np.linspace(u0, u1, gu), np.linspace(v0, v1, gv), indexing="ij")
+    uu, vv = gridu.ravel(), gridv.ravel()
     tree = cKDTree(surface_eval(surf, uu, vv)[:, 0])
     _, k = tree.query(points, workers=-1)
     return uu[k], vv[k]
