@@ -10,16 +10,22 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 from pathlib import Path
 from typing import Any
 
 import httpx
 import pytest
+from sqlalchemy import select
 
+from services.db import session_scope
+from services.models import Step
 from services.storage import get_storage
+from services.webhooks import verify
 
 from .helpers import auth, upload, wait_job
 from .stack import Stack
+from .test_events_webhooks import Receiver
 from .test_runner import compare_ingest, direct_run, implemented_stages
 
 pytestmark = [pytest.mark.service, pytest.mark.slow]
@@ -89,8 +95,10 @@ def test_end_to_end(profile: str, tmp_path: Path, request: Any,
         c, key = st.client, st.key
         ups = [upload(c, key, f.read_bytes(), f.name, chunk=100 << 10) for f in propeller_scans]
         assert all(u["status"] == "complete" for u in ups)
+        rx = Receiver()
         r = c.post("/v1/jobs", headers={**auth(key), "Idempotency-Key": "e2e-1"}, json={
-            "inputs": [{"upload_id": u["id"]} for u in ups], "params": params})
+            "inputs": [{"upload_id": u["id"]} for u in ups], "params": params,
+            "callback_url": rx.url})
         assert r.status_code == 202, r.text
         jid = r.json()["id"]
         events: list[str] = []
@@ -138,5 +146,62 @@ def test_end_to_end(profile: str, tmp_path: Path, request: Any,
         compare_ingest(root, direct)
         # the same request again is the same job
         r = c.post("/v1/jobs", headers={**auth(key), "Idempotency-Key": "e2e-1"}, json={
-            "inputs": [{"upload_id": u["id"]} for u in ups], "params": params})
+            "inputs": [{"upload_id": u["id"]} for u in ups], "params": params,
+            "callback_url": rx.url})
         assert r.status_code == 202 and r.json()["id"] == jid
+        # the signed webhook arrived, once
+        t0 = time.monotonic()
+        while not rx.requests and time.monotonic() - t0 < 30:
+            time.sleep(0.2)
+        rx.close()
+        assert len(rx.requests) == 1, rx.requests
+        headers, body = rx.requests[0]
+        secret = c.get("/v1/tenant", headers=auth(key)).json()["webhook_secret"]
+        assert verify(secret, int(headers["x-hullscan-timestamp"]), body,
+                      headers["x-hullscan-signature"])
+        assert json.loads(body)["event"] == "job.succeeded"
+        hooks = c.get(f"/v1/jobs/{jid}/webhooks", headers=auth(key)).json()["items"]
+        assert [h["status"] for h in hooks] == ["delivered"]
+
+
+def test_cancel_mid_stage_then_restart(tmp_path: Path) -> None:
+    """Cancel while a unit runs: the worker stops without committing it; a restart
+    with new parameters runs the job again (run 2) from its inputs, no re-upload."""
+    from .test_robustness import xyz_bytes
+
+    with Stack(tmp_path, "embedded", concurrency=1) as st:
+        c, key = st.client, st.key
+        data = xyz_bytes(2_000_000, seed=9)
+        up = upload(c, key, data, "big.xyz", chunk=16 << 20)
+        jid = c.post("/v1/jobs", headers=auth(key), json={
+            "inputs": [{"upload_id": up["id"]}], "params": {"until": "ingest"}}).json()["id"]
+        url = str(st.settings.database_url)
+
+        def running_unit() -> bool:
+            with session_scope(url) as s:
+                return bool(s.scalar(select(Step.id).where(
+                    Step.job_id == jid, Step.kind == "unit", Step.status == "running")))
+
+        t0 = time.monotonic()
+        while not running_unit():
+            assert time.monotonic() - t0 < 120, st.logs_tail()
+            time.sleep(0.05)
+        r = c.post(f"/v1/jobs/{jid}/cancel", headers=auth(key))
+        assert r.status_code == 202 and r.json()["status"] == "cancelled"
+        t0 = time.monotonic()
+        while running_unit():  # the worker notices (heartbeat) and gives the step up
+            assert time.monotonic() - t0 < 60, st.logs_tail()
+            time.sleep(0.1)
+        with session_scope(url) as s:
+            unit = s.scalar(select(Step).where(Step.job_id == jid, Step.kind == "unit"))
+            assert unit is not None and unit.status in ("cancelled", "superseded"), unit.status
+        root = Path(str(st.settings.storage_root)) / "jobs" / jid
+        assert not (root / "work/ingest/DONE.json").exists()
+        r = c.post(f"/v1/jobs/{jid}/restart", headers=auth(key), json={
+            "params": {"until": "ingest", "ingest": {"max_points_per_view": 3_000_000}}})
+        assert r.status_code == 202, r.text
+        j = wait_job(c, key, jid, timeout=300)
+        assert (j["status"], j["run"]) == ("succeeded", 2), (j, st.logs_tail())
+        assert j["params"]["ingest"]["max_points_per_view"] == 3_000_000
+        assert json.loads((root / "work/ingest/views.json").read_text())[0]["n_points"] == \
+            2_000_000
