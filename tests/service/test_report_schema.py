@@ -1,0 +1,95 @@
+"""report.schema.json: a valid JSON Schema that accepts the pipeline's real reports
+and refuses broken ones."""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+SCHEMA = json.loads((REPO / "report.schema.json").read_text())
+
+
+def validate_report(report: dict[str, Any]) -> None:
+    jsonschema.Draft202012Validator(
+        SCHEMA, format_checker=jsonschema.Draft202012Validator.FORMAT_CHECKER).validate(report)
+
+
+def _example() -> dict[str, Any]:
+    eye = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]]
+    return {
+        "report_version": "1", "job_id": "4b1f0f6a0e2c4a57b1b3c9d1e2f30405", "run": 1,
+        "created": "2026-01-05T10:00:00+00:00", "object_kind": "propeller",
+        "inputs": [{"name": "st0.ply", "sha256": "a" * 64, "size": 1200, "unit": "mm"}],
+        "parameters": {"until": "report"},
+        "library_versions": {"hullscan": "0.1.0", "numpy": "2.1.0"},
+        "registration": {"reference": 0, "views": [{"name": "st0", "T_world_view": eye,
+                                                    "converged": True, "fitness": 1.0}],
+                         "pairs": [], "warnings": []},
+        "filtering": {"views": [{"name": "st0", "n_in": 10, "n_out": 9}],
+                      "merged": {"n_in": 9, "n_out": 9}},
+        "mesh": {"method": "poisson", "n_vertices": 100, "n_triangles": 196},
+        "surfaces": [{"name": "blade_1", "degree_u": 3, "degree_v": 3, "rms_mm": 0.2}],
+        "deviation": {"n_points": 9, "statistics": {"mean_mm": 0.0, "std_mm": 0.3,
+                                                    "min_mm": -1.0, "max_mm": 1.2},
+                      "histogram": {"edges_mm": [-1.0, 0.0, 1.2], "counts": [4, 5]}},
+        "sections": {"r_R": [0.7], "pitch_mm": [250.0]},
+        "timings": {"ingest": 0.1, "report": 0.01},
+        "artifacts": [{"name": "surface.step", "size": 10, "sha256": "b" * 64},
+                      {"name": "sections/r07.csv", "size": 5}],
+    }
+
+
+def test_schema_is_valid_draft_2020_12() -> None:
+    jsonschema.Draft202012Validator.check_schema(SCHEMA)
+    assert SCHEMA["properties"]["report_version"] == {"const": "1"}
+
+
+def test_accepts_a_complete_report() -> None:
+    validate_report(_example())
+
+
+@pytest.mark.parametrize("path, value", [
+    (("report_version",), "2"),
+    (("inputs",), []),
+    (("inputs", 0, "sha256"), "not-a-hash"),
+    (("registration", "views", 0, "T_world_view"), [[1, 0, 0], [0, 1, 0], [0, 0, 1]]),
+    (("registration", "views", 0, "fitness"), 1.5),
+    (("deviation", "histogram", "counts"), [4, -1]),
+    (("timings", "ingest"), -0.1),
+    (("artifacts", 0, "name"), "../../etc/passwd"),
+    (("created",), "yesterday"),
+])
+def test_refuses_broken_reports(path: tuple[Any, ...], value: Any) -> None:
+    rep = copy.deepcopy(_example())
+    node: Any = rep
+    for p in path[:-1]:
+        node = node[p]
+    node[path[-1]] = value
+    with pytest.raises(jsonschema.ValidationError):
+        validate_report(rep)
+
+
+@pytest.mark.parametrize("key", SCHEMA["required"])
+def test_every_required_key_is_required(key: str) -> None:
+    rep = _example()
+    del rep[key]
+    with pytest.raises(jsonschema.ValidationError):
+        validate_report(rep)
+
+
+@pytest.mark.slow
+def test_real_report_validates(tmp_path: Path, propeller_scans: list[Path]) -> None:
+    """The report stage's output on simulated propeller scans (recon_core directly)."""
+    from .test_runner import direct_run, implemented_stages
+
+    if "report" not in implemented_stages():
+        pytest.xfail("recon_core.pipeline has no report stage yet (implemented: "
+                     + ", ".join(implemented_stages()) + ")")
+    out = direct_run(propeller_scans, {"object": {"kind": "propeller"}}, tmp_path / "ws")
+    validate_report(json.loads((out / "report.json").read_text()))
