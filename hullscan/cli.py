@@ -88,6 +88,11 @@ def simulate(
         typer.echo(str(p))
 
 
+from hullscan.commands import register as _register_commands  # noqa: E402
+
+_register_commands(app)  # serve, worker, demo, submit, status, wait, download, keys
+
+
 def main() -> None:
     app()
 
