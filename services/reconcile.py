@@ -95,7 +95,7 @@ def reconcile_once(settings: Settings, now: dt.datetime | None = None) -> Reconc
             log.warning("broker epoch changed (restart without persistence): resending")
 
     # 2./3. steps
-    lost_before = now - dt.timedelta(seconds=settings.requeue_after_s)
+    lost_before = now - dt.timedelta(seconds=float(settings.requeue_after_s or 900.0))
     with session_scope(url, write=True) as s:
         stale = s.execute(
             select(Step.id).join(Job, Job.id == Step.job_id).where(

@@ -71,8 +71,9 @@ class Settings(BaseSettings):
     lease_s: float = Field(45.0, description="a running step whose worker sent no heartbeat "
                            "for this long is handed to another worker")
     heartbeat_s: float = 5.0
-    requeue_after_s: float = Field(900.0, description="a queued step not picked up for this "
-                                   "long is sent again (its message is presumed lost)")
+    requeue_after_s: float | None = Field(None, description="a queued step not picked up for "
+                                          "this long is sent again (its message is presumed "
+                                          "lost); default 120 s embedded, 900 s production")
     reconcile_interval_s: float = 5.0
     max_step_attempts: int = Field(4, description="a step whose worker died this many times "
                                    "fails the job (code worker_lost)")
@@ -119,6 +120,8 @@ class Settings(BaseSettings):
                 raise ValueError("production profile needs HULLSCAN_SECRET_KEY (the "
                                  "development secret is refused)")
             self.storage = self.storage or "s3"
+        if self.requeue_after_s is None:
+            self.requeue_after_s = 120.0 if self.profile == "embedded" else 900.0
         if self.storage == "local":
             self.storage_root = (self.storage_root or d / "storage").resolve()
         self.worker_cache_dir = (self.worker_cache_dir or d / "cache").resolve()

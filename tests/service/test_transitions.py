@@ -224,3 +224,30 @@ def test_reconcile_resends_queued_steps_after_a_broker_restart(tmp_path: Path,
     assert reconcile_once(st).resent == []  # once
     r.delete(st.queue)
     r.close()
+
+
+def test_reconcile_resends_a_step_queued_too_long(st: Settings) -> None:
+    jid = _new_job(st)
+    plan = _step(st, jid, kind="plan")
+    assert reconcile_once(st).resent == []  # just queued: its message is on its way
+    later = utcnow() + dt.timedelta(seconds=float(st.requeue_after_s or 0) + 1)
+    assert reconcile_once(st, now=later).resent == [plan.id]
+    assert reconcile_once(st, now=later).resent == []  # once per period, not every round
+
+
+def test_reconcile_supersedes_steps_of_stopped_jobs_and_purges_deleted(st: Settings) -> None:
+    from services.jobs import delete_job
+    from services.storage import get_storage
+
+    url = str(st.database_url)
+    jid = _new_job(st)
+    get_storage(st).put_bytes(f"jobs/{jid}/inputs.json", b"[]")
+    with session_scope(url, write=True) as s:
+        j = s.get(Job, jid)
+        assert j is not None
+        delete_job(s, j)
+    rep = reconcile_once(st)
+    assert rep.superseded == 1 and rep.purged_jobs == [jid]
+    with session_scope(url) as s:
+        assert s.get(Job, jid) is None
+    assert get_storage(st).list(f"jobs/{jid}") == []
