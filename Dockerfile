@@ -7,7 +7,7 @@ ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1
 WORKDIR /app
 RUN useradd --create-home --uid 10001 hullscan
-COPY pyproject.toml README.md alembic.ini ./
+COPY pyproject.toml README.md alembic.ini report.schema.json ./
 COPY recon_core ./recon_core
 COPY services ./services
 COPY api ./api

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import functools
+import json
+from pathlib import Path
 from typing import Any
 
 from fastapi import APIRouter
@@ -35,6 +37,22 @@ def options_schema() -> dict[str, Any]:
                              "description": "a JSON Schema (draft 2020-12)"}})
 def options() -> JSONResponse:
     return JSONResponse(options_schema())
+
+
+REPORT_SCHEMA = Path(__file__).resolve().parents[2] / "report.schema.json"
+
+
+@router.get("/v1/schemas/report", tags=["jobs"],
+            summary="JSON Schema of report.json (report_version 1)",
+            responses={200: {"content": {"application/json": {"schema": {"type": "object"}}},
+                             "description": "a JSON Schema (draft 2020-12)"}})
+def report_schema() -> JSONResponse:
+    return JSONResponse(_report_schema())
+
+
+@functools.lru_cache(maxsize=1)
+def _report_schema() -> dict[str, Any]:
+    return json.loads(REPORT_SCHEMA.read_text())  # type: ignore[no-any-return]
 
 
 @router.get("/v1/tenant", response_model=TenantPublic, tags=["tenant"],

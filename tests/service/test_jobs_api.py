@@ -231,6 +231,8 @@ def test_options_tenant_health_metrics(client: Any, key: str) -> None:
     r = client.get("/v1/options", headers=auth(key))
     assert r.status_code == 200 and r.json() == PipelineParams.model_json_schema()
     assert r.json()["properties"]["until"]["default"] == "report"
+    schema = client.get("/v1/schemas/report").json()
+    assert schema["properties"]["report_version"] == {"const": "1"}
     t = client.get("/v1/tenant", headers=auth(key)).json()
     assert t["name"] == "acme" and len(t["webhook_secret"]) == 64
     assert client.get("/healthz").json()["status"] == "ok"
