@@ -128,6 +128,11 @@ def main() -> None:
         print(
             f"{'':>9} {'':>4} {'read_scan / floor':>16} {'':>10} {r['ratio_to_astype_floor']:>12.3f}"
         )
+    one_m = next(r for r in results if r["n_points"] == 1_000_000 and r["dtype"] == "f4")
+    bar_met = one_m["ratio_to_fromfile"]["read_scan"] >= 0.5
+    print(
+        f"bar (read_scan >= 0.5 x fromfile at 1 M float32 points): {'met' if bar_met else 'NOT met'}"
+    )
     out = {
         "bench": "io",
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
@@ -138,6 +143,7 @@ def main() -> None:
         },
         "repeats": REPEATS,
         "bar": "read_scan ratio_to_fromfile >= 0.5 at 1 M points",
+        "bar_met": bar_met,
         "results": results,
     }
     dest = REPO / "bench" / "results"
