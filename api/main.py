@@ -16,7 +16,7 @@ from services.storage import get_storage
 
 from . import errors
 from .metrics import Metrics, MetricsMiddleware
-from .routes import artifacts, events, jobs, meta, uploads
+from .routes import artifacts, events, jobs, meta, uploads, web
 
 log = logging.getLogger("hullscan.api")
 
@@ -52,6 +52,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     errors.install(app)
     for r in (uploads.router, jobs.router, artifacts.router, events.router, meta.router):
         app.include_router(r)
+    app.include_router(web.router)  # the web page at / and its /static assets
     metrics = Metrics(settings)
     app.state.metrics = metrics
 

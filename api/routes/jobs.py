@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import base64
 import datetime as dt
-import hashlib
 import json
 import shutil
 import tempfile
@@ -15,7 +14,6 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Header, Query, Request, Response
 from pydantic import ValidationError
 from sqlalchemy import select
-from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
@@ -31,24 +29,26 @@ from services.errors import (
     TooLarge,
     UnsupportedFormat,
 )
-from services.inputs import attach_uploads, job_key, store_inline, write_manifest
+from services.inputs import job_key
 from services.jobs import (
-    InputSpec,
     cancel_job,
-    create_job,
     delete_job,
-    find_idempotent,
     get_job,
     list_jobs,
     load_job_rows,
     restart_job,
 )
-from services.models import Job, WebhookDelivery, new_id
+from services.models import Job, WebhookDelivery
 from services.queue import send_steps
 from services.settings import Settings
 from services.storage import Storage
-from services.uploads import check_unit, display_name, probe, scan_ext
-from services.webhooks import validate_callback_url
+from services.submit import (
+    check_callback,
+    request_fingerprint,
+    stage_file,
+    submit_job,
+    validate_params,
+)
 
 from ..deps import SettingsDep, StorageDep, TenantCtx, TenantDep
 from ..errors import ERROR_RESPONSES
@@ -80,24 +80,6 @@ _MULTIPART_SCHEMA = {
     }}
 
 
-def validate_params(raw: Any) -> dict[str, Any]:
-    from recon_core.params import PipelineParams
-
-    try:
-        return PipelineParams.model_validate(raw).model_dump(mode="json")
-    except ValidationError as e:
-        errs = [{"loc": list(x["loc"]), "msg": x["msg"], "type": x["type"]} for x in e.errors()]
-        first = errs[0]
-        where = ".".join(str(p) for p in first["loc"]) or "params"
-        raise Invalid(f"params.{where}: {first['msg']}", code="invalid_parameters",
-                      errors=errs) from e
-
-
-def _fingerprint(params: dict[str, Any], callback: str | None, inputs: list[Any]) -> str:
-    blob = json.dumps({"p": params, "c": callback, "i": inputs}, sort_keys=True)
-    return hashlib.sha256(blob.encode()).hexdigest()
-
-
 def _load(s: Session, tenant: TenantCtx, job_id: str) -> Job:
     j = get_job(s, tenant.id, job_id)
     if j is None:
@@ -111,89 +93,6 @@ def _public(s: Session, job_id: str, tenant_id: str | None = None) -> JobPublic:
     if rows is None:
         raise NotFound(f"job {job_id} not found")
     return job_public(rows)
-
-
-def _replay(s: Session, tenant: TenantCtx, key: str, fingerprint: str) -> JobPublic | None:
-    j = find_idempotent(s, tenant.id, key)
-    if j is None:
-        return None
-    if j.deleted_at is not None:
-        raise Conflict(f"Idempotency-Key {key!r} belongs to a deleted job",
-                       code="idempotency_key_reused")
-    if j.fingerprint != fingerprint:
-        raise Invalid(f"Idempotency-Key {key!r} was used with a different request",
-                      code="idempotency_key_reused")
-    return _public(s, j.id)
-
-
-def _create(settings: Settings, storage: Storage, tenant: TenantCtx, *, params: dict[str, Any],
-            callback: str | None, key: str | None, fingerprint: str,
-            refs: list[tuple[str, str | None]] | None = None,
-            staged: list[tuple[InputSpec, str, Path]] | None = None
-            ) -> tuple[JobPublic, bool]:
-    """Create the job (rows, inputs in storage, manifest) and queue it.
-
-    Returns (job, replayed). ``refs`` are uploads; ``staged`` are probed local files
-    of a multipart request as (spec without path, extension, local path).
-    """
-    url = str(settings.database_url)
-    job_id = new_id()
-    steps = []
-    attached: list[str] = []
-    try:
-        with session_scope(url, write=True) as s:
-            if key:
-                hit = _replay(s, tenant, key, fingerprint)
-                if hit is not None:
-                    return hit, True
-            if refs is not None:
-                try:
-                    specs = attach_uploads(s, storage, tenant_id=tenant.id, job_id=job_id,
-                                           refs=refs)
-                except Conflict as e:
-                    if key and e.code == "upload_used":
-                        s.rollback()
-                        hit = _replay(s, tenant, key, fingerprint)
-                        if hit is not None:
-                            return hit, True
-                    raise
-                attached = [r[0] for r in refs]
-            else:
-                specs = []
-                for k, (spec, ext, local) in enumerate(staged or []):
-                    rel = store_inline(storage, job_id, k, ext, local)
-                    specs.append(InputSpec(spec.name, rel, spec.sha256, spec.size, spec.unit))
-            write_manifest(storage, job_id, specs)
-            job, steps = create_job(s, tenant_id=tenant.id, inputs=specs, params=params,
-                                    until=params.get("until", "report"),
-                                    callback_url=callback, idempotency_key=key,
-                                    fingerprint=fingerprint, job_id=job_id)
-            s.flush()
-            out = _public(s, job.id)
-    except IntegrityError:
-        storage.delete_prefix(f"jobs/{job_id}")
-        if key:
-            with session_scope(url) as s:
-                hit = _replay(s, tenant, key, fingerprint)
-                if hit is not None:
-                    return hit, True
-        raise
-    except BaseException:
-        storage.delete_prefix(f"jobs/{job_id}")
-        raise
-    send_steps(settings, steps)
-    for uid in attached:  # the job holds its own copies now
-        storage.delete_prefix(f"uploads/{uid}")
-    return out, False
-
-
-def _check_callback(settings: Settings, url: str | None) -> str | None:
-    if url is None or url == "":
-        return None
-    try:
-        return validate_callback_url(url, settings.webhook_allow_private)
-    except ValueError as e:
-        raise Invalid(f"callback_url: {e}", code="invalid_callback_url") from e
 
 
 def _check_key(key: str | None) -> str | None:
@@ -216,34 +115,13 @@ async def _create_json(request: Request, settings: Settings, storage: Storage,
         where = ".".join(str(p) for p in errs[0]["loc"]) or "body"
         raise Invalid(f"{where}: {errs[0]['msg']}", code="invalid_request", errors=errs) from e
     params = validate_params(req.params)
-    callback = _check_callback(settings, req.callback_url)
+    callback = check_callback(settings, req.callback_url)
     refs = [(r.upload_id, r.unit) for r in req.inputs]
-    fp = _fingerprint(params, callback, [list(r) for r in refs])
-    return await run_in_threadpool(_create, settings, storage, tenant, params=params,
-                                   callback=callback, key=key, fingerprint=fp, refs=refs)
-
-
-def _stage_file(f: UploadFile, unit: str | None, settings: Settings, tmp: Path,
-                k: int) -> tuple[InputSpec, str, Path]:
-    name = display_name(f.filename)
-    ext = scan_ext(f.filename)
-    check_unit(unit, name)
-    local = tmp / f"{k:03d}{ext}"
-    h = hashlib.sha256()
-    n = 0
-    f.file.seek(0)
-    with open(local, "wb") as out:
-        while block := f.file.read(1 << 20):
-            n += len(block)
-            if n > settings.max_inline_bytes:
-                raise TooLarge(f"{name}: larger than {settings.max_inline_bytes} bytes; use a "
-                               "resumable upload (POST /v1/uploads)", file=name)
-            h.update(block)
-            out.write(block)
-    if n == 0:
-        raise Invalid(f"{name}: a zero-byte file is not a scan", code="empty_file", file=name)
-    probe(local, name)
-    return InputSpec(name=name, path="", sha256=h.hexdigest(), size=n, unit=unit), ext, local
+    fp = request_fingerprint(params, callback, [list(r) for r in refs])
+    rows, replayed = await run_in_threadpool(
+        submit_job, settings, storage, tenant.id, params=params, callback=callback, key=key,
+        fingerprint=fp, refs=refs)
+    return job_public(rows), replayed
 
 
 async def _create_multipart(request: Request, settings: Settings, storage: Storage,
@@ -272,16 +150,18 @@ async def _create_multipart(request: Request, settings: Settings, storage: Stora
             raise Invalid("units must be a JSON list with one entry per file",
                           code="invalid_request")
         cb = form.get("callback_url")
-        callback = _check_callback(settings, cb if isinstance(cb, str) else None)
+        callback = check_callback(settings, cb if isinstance(cb, str) else None)
         tmp = Path(tempfile.mkdtemp(prefix="hullscan-post-"))
         try:
             staged = []
             for k, (f, u) in enumerate(zip(files, units, strict=True)):
-                staged.append(await run_in_threadpool(_stage_file, f, u, settings, tmp, k))
-            fp = _fingerprint(params, callback, [[s.name, s.sha256, s.unit] for s, _, _ in staged])
-            return await run_in_threadpool(_create, settings, storage, tenant, params=params,
-                                           callback=callback, key=key, fingerprint=fp,
-                                           staged=staged)
+                staged.append(await run_in_threadpool(stage_file, f, u, settings, tmp, k))
+            fp = request_fingerprint(params, callback,
+                                     [[x.name, x.sha256, x.unit] for x, _, _ in staged])
+            rows, replayed = await run_in_threadpool(
+                submit_job, settings, storage, tenant.id, params=params, callback=callback,
+                key=key, fingerprint=fp, staged=staged)
+            return job_public(rows), replayed
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
     finally:
