@@ -12,7 +12,8 @@
    skew is measured from the frame's blade-k direction).
 4. Per blade, a quadratic fit over the offset radii gives the value at each
    requested radius; the table holds the **median over the blades** (robust to one
-   blade's mesh defect) and the spread (max − min) between blades.
+   blade's mesh defect; for the chord the upper quartile, :data:`CHORD_QUANTILE`) and
+   the spread (max − min) between blades.
 5. Orientation: the LE is found by its roundness; if most sections have it downstream,
    the frame's x points upstream, and the frame is turned 180° about its y axis (blade 0
    stays on +y) and the table recomputed. ``frame_flipped`` says so.
@@ -31,6 +32,11 @@ from ..types import Mesh
 from .blade import BladeSectionParams, blade_parameters
 from .cylindrical import cylindrical_sections, polar_coordinates, unroll
 from .section import Section
+
+#: the chord is the upper quartile over the blades, not the median: a smoothed mesh only
+#: erodes the edges (on Poisson meshes of VP1304 scans the median chord ran 0.2-0.9 %
+#: short, the upper quartile -0.5 ... +0.6 %)
+CHORD_QUANTILE = 0.75
 
 FIELDS = ("chord_mm", "pitch_mm", "pitch_angle_deg", "rake_mm", "skew_deg",
           "max_thickness_mm", "max_camber_mm")
@@ -95,7 +101,8 @@ class BladeTable:
     Attributes:
         r_over_R: (M,) requested radii.
         tip_radius_mm, blade_count: R and Z used.
-        values: field → (M,) median over the blades (NaN where no blade gave a value).
+        values: field → (M,) median over the blades (chord: upper quartile; NaN where
+            no blade gave a value).
         spread: field → (M,) max − min over the blades.
         per_blade: field → (M, Z) per-blade values (after the local radial fit).
         n_blades: (M,) blades that gave a value.
@@ -223,7 +230,8 @@ def blade_table(
         for i in range(m):
             ok = np.isfinite(fit[i])
             if ok.any():
-                values[f][i] = float(np.median(fit[i, ok]))
+                q = CHORD_QUANTILE if f == "chord_mm" else 0.5
+                values[f][i] = float(np.quantile(fit[i, ok], q))
                 spread[f][i] = float(np.ptp(fit[i, ok]))
     hands = [p.right_handed for per in raw for p in per if p is not None]
     return BladeTable(
