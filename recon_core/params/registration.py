@@ -30,9 +30,10 @@ class RegistrationParams(BaseModel):
         description="points per view on the finest level; sets the fine voxel (>= 1.5 spacings)",
     )
     n_levels: int = Field(3, ge=2, le=6, description="voxel pyramid levels, coarse to fine")
-    method: Literal["point_to_plane", "generalized", "point_to_point"] = Field(
+    method: Literal["point_to_plane", "open3d_point_to_plane", "generalized", "point_to_point"] = Field(
         "point_to_plane",
-        description="pairwise ICP; point_to_point is the paper's Besl-McKay form (slow on smooth hulls)",
+        description="pairwise ICP: ours (damped, robust), Open3D's, Open3D GICP, or the paper's "
+        "Besl-McKay point-to-point (slow on smooth hulls)",
     )
     robust_kernel: Literal["tukey", "huber", "none"] = Field(
         "tukey", description="M-estimator of the fine ICP steps; scale from the measured noise"
@@ -43,7 +44,12 @@ class RegistrationParams(BaseModel):
     ransac_top_k: int = Field(
         6, ge=1, le=50, description="distinct RANSAC hypotheses verified per pair"
     )
-    use_fgr: bool = Field(True, description="add a Fast Global Registration hypothesis per pair")
+    use_fgr: bool = Field(
+        True, description="add a Fast Global Registration hypothesis where RANSAC verifies poorly"
+    )
+    use_pca: bool = Field(
+        True, description="add principal-axes hypotheses where RANSAC verifies poorly (smooth hulls)"
+    )
     hypotheses_kept: int = Field(
         2, ge=1, le=10, description="hypotheses carried down the pyramid and offered to the graph"
     )

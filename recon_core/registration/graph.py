@@ -229,8 +229,11 @@ def search_configurations(
     support,
     max_rounds: int = 4,
     exhaustive_up_to: int = 7,
-) -> tuple[GraphSelection, float]:
-    """The cycle-consistent selection with the largest *support*; see below.
+) -> list[tuple[float, GraphSelection]]:
+    """Cycle-consistent selections by *support*, best first (see below).
+
+    Returns the best selection and the distinct runners-up whose support is within 2 %
+    of it (near-symmetric objects: the caller refines each and keeps the tightest).
 
     A symmetric object admits several cycle-consistent configurations: on the Wigley
     hull the views of one side can all be placed, consistently, on the other side
@@ -251,6 +254,7 @@ def search_configurations(
     """
     best = select_edges(n_views, candidates, probes, tol_mm)
     best_s = float(support(best))
+    seen: list[tuple[float, GraphSelection]] = [(best_s, best)]
     banned: set[tuple[int, int, int]] = set(best.banned)
     subsets: list[set[int]] = []
     if n_views <= exhaustive_up_to:
@@ -272,10 +276,20 @@ def search_configurations(
                 continue
             sel = select_edges(n_views, candidates, probes, tol_mm, banned=banned | forbid)
             s = float(support(sel))
+            seen.append((s, sel))
             if s > best_s * 1.02 + 1e-9 and (round_best is None or s > round_best[0]):
                 round_best = (s, sel, forbid)
         if round_best is None:
             break
         best_s, best, forbid = round_best
         banned |= forbid
-    return best, best_s
+    # distinct runners-up (another placement with nearly the same support), best first
+    out: list[tuple[float, GraphSelection]] = []
+    for sc, sel in sorted(seen, key=lambda x: -x[0]):
+        if sc < 0.98 * best_s:
+            break
+        key = sel.T_root_view
+        if all(max(_disagreement(a, b, probes[k]) for k, (a, b) in enumerate(zip(key, o.T_root_view, strict=True)))
+               >= tol_mm or not np.array_equal(sel.component, o.component) for _, o in out):
+            out.append((sc, sel))
+    return out

@@ -80,7 +80,12 @@ def icp_point_to_plane(
         w = robust_weights(r, s, kernel)
         c = q.mean(axis=0)
         rho2 = float(np.mean(np.sum((q - c) ** 2, axis=1)))
-        a = np.hstack([np.cross(p - c, n), n])
+        pc = p - c
+        a = np.empty((r.size, 6))
+        a[:, 0] = pc[:, 1] * n[:, 2] - pc[:, 2] * n[:, 1]
+        a[:, 1] = pc[:, 2] * n[:, 0] - pc[:, 0] * n[:, 2]
+        a[:, 2] = pc[:, 0] * n[:, 1] - pc[:, 1] * n[:, 0]
+        a[:, 3:] = n
         aw = a * w[:, None]
         H = aw.T @ a
         g = aw.T @ r

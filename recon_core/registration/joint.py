@@ -115,6 +115,8 @@ def joint_refine(
     progress: ProgressFn | None = None,
     seed: int = 0,
     boundary: list[np.ndarray] | None = None,
+    inlier_mm: float | None = None,
+    sources: list[np.ndarray] | None = None,
 ) -> JointResult:
     """Refine all poses jointly (module docstring); returns the new ``T_world_view``.
 
@@ -130,6 +132,11 @@ def joint_refine(
             sources, and correspondences landing on them are dropped (Turk & Levoy
             1994: range data is least reliable at the silhouette, and nearest-plane
             pairs there are biased).
+        inlier_mm: plane distance of an inlier in the final statistics (default three
+            robust sigmas of the last step).
+        sources: per view (M_k, 3) points to match instead of samples of ``points``
+            (e.g. raw scan points: no voxel-grid quantisation on the source side);
+            their normals and boundary flags are those of the nearest ``points``.
     """
     n = len(points)
     if not 0 <= ref < n:
@@ -139,6 +146,17 @@ def joint_refine(
     bnd = boundary if boundary is not None else [np.zeros(p.shape[0], bool) for p in points]
     subs, sub_n = [], []
     for k in range(n):
+        if sources is not None:
+            src = np.asarray(sources[k], dtype=np.float64)
+            _, near = trees[k].query(src, k=1)
+            keep = ~bnd[k][near]
+            src, near = src[keep], near[keep]
+            if src.shape[0] > samples_per_view:
+                pick = np.sort(rng.choice(src.shape[0], samples_per_view, replace=False))
+                src, near = src[pick], near[pick]
+            subs.append(src)
+            sub_n.append(normals[k][near])
+            continue
         pool = np.flatnonzero(~bnd[k])
         if pool.size > samples_per_view:
             pool = np.sort(rng.choice(pool, samples_per_view, replace=False))
@@ -208,7 +226,8 @@ def joint_refine(
         if step < 1e-4 * scale:
             converged = True
             break
-    stats, fit, rmse = _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bnd)
+    stats, fit, rmse = _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d,
+                                    scale if inlier_mm is None else inlier_mm / 3.0, bnd)
     return JointResult(tuple(T), converged, it, scale, stats, fit, rmse)
 
 

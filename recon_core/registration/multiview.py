@@ -151,61 +151,26 @@ def solve_multiview(
             if h.overlap < prm.min_overlap:
                 continue
             if pr.i < pr.j:
-                cands.append((h.overlap, pr.i, pr.j, h_idx, h.T_a_b, h.information))
+                cands.append((h.quality, pr.i, pr.j, h_idx, h.T_a_b, h.information))
             else:  # store as (j, i): invert the transform, move the information
                 Ti = invert_rigid(h.T_a_b)
                 Ad = _adjoint(h.T_a_b)
-                cands.append((h.overlap, pr.j, pr.i, h_idx, Ti, Ad.T @ h.information @ Ad))
+                cands.append((h.quality, pr.j, pr.i, h_idx, Ti, Ad.T @ h.information @ Ad))
     v0 = max(p.voxels_mm[0] for p in prepared)
     vf = max(p.voxels_mm[-1] for p in prepared)
     probes = [_probe(p) for p in prepared]
     support = _Support(prepared, v0)
-    sel, _ = search_configurations(n_views, cands, probes, 2.0 * v0, support)
-    labels = sel.component
-    comps = [c for c in np.unique(labels) if c >= 0]
-    if not comps:
-        raise RegistrationError("no pair of views has a verified overlap: nothing registers")
-    sizes = {c: int(np.sum(labels == c)) for c in comps}
-    main = max(comps, key=lambda c: (sizes[c], -int(np.flatnonzero(labels == c)[0])))
-    members = [int(k) for k in np.flatnonzero(labels == main)]
-    ref = members[0]
-    base = np.asarray(hints[ref], dtype=np.float64) if hints is not None else np.eye(4)
-    inv_root_ref = invert_rigid(sel.T_root_view[ref])
-    T = [base @ inv_root_ref @ sel.T_root_view[k] if k in members else np.eye(4)
-         for k in range(n_views)]
-    edges = [e for e in sel.edges if labels[e.i] == main]
+    configs = search_configurations(n_views, cands, probes, 2.0 * v0, support)[:2]
     t1 = time.perf_counter()
-    if prm.pose_graph and len(members) > 2:
-        T = optimise_pose_graph(T, edges, ref, 2.0 * v0)
-    report_progress(progress, 0.2, "pose graph optimised")
-    t2 = time.perf_counter()
-    reasons = {k: "no verified overlap with the registered views" for k in range(n_views)
-               if k not in members}
-    jr = None
-    pts = [p.points[-1] for p in prepared]
-    nrm = [p.normals[-1] for p in prepared]
-    bnd = [p.boundary for p in prepared]
-    for _ in range(2):
-        pairs = _overlapping(prepared, T, members, 2.0 * vf)
-        if prm.joint_iterations > 0 and pairs:
-            # pass 1 on every pair that touches; pass 2 only on pairs whose verified
-            # overlap is real (thin overlaps are silhouettes and grazing data)
-            jr = joint_refine(pts, nrm, T, pairs, ref, v0, 1.5 * vf,
-                              max(prm.joint_iterations // 2, 1), prm.robust_kernel,
-                              prm.joint_samples_per_view, None, prm.seed, bnd)
-            strong = [(s.i, s.j) for s in jr.pairs if s.overlap >= prm.joint_min_overlap]
-            if strong:
-                jr = joint_refine(pts, nrm, list(jr.T_world_view), strong, ref, 3.0 * vf,
-                                  1.5 * vf, prm.joint_iterations, prm.robust_kernel,
-                                  prm.joint_samples_per_view, None, prm.seed, bnd)
-            T = list(jr.T_world_view)
-        low = [k for k in members if jr is not None and k != ref
-               and jr.view_fitness[k] < prm.fail_fitness]
-        if not low:
-            break
-        for k in low:
-            reasons[k] = f"fitness {jr.view_fitness[k]:.3f} < {prm.fail_fitness} after refinement"
-            members.remove(k)
+    inlier_mm = 2.5 * float(np.median([p.noise_mm for p in prepared]))
+    best = None
+    for k_cfg, (_, sel) in enumerate(configs):
+        out = _refine_selection(sel, prepared, prm, hints, v0, vf, inlier_mm)
+        score = float(np.sum(out[3].view_fitness)) if out[3] is not None else 0.0
+        if best is None or score > best[0] * 1.01:
+            best = (score, out)
+        report_progress(progress, 0.9 * (k_cfg + 1) / len(configs), "joint refinement")
+    T, members, reasons, jr, ref = best[1]
     report_progress(progress, 1.0, "joint refinement done")
     t3 = time.perf_counter()
     views_out = []
@@ -221,9 +186,60 @@ def solve_multiview(
             fit, rmse, failed, reasons.get(k, ""),
         ))
     pairs_out = _pair_report(pair_results, jr, T, reasons)
-    timings = {"graph_s": t1 - t0, "pose_graph_s": t2 - t1, "joint_s": t3 - t2}
+    timings = {"graph_s": t1 - t0, "refine_s": t3 - t1}
     return MultiViewResult(tuple(views_out), tuple(pairs_out), ref, tuple(warnings), timings,
                            (v0, vf))
+
+
+def _refine_selection(sel: GraphSelection, prepared, prm, hints, v0, vf, inlier_mm):
+    """Poses of one graph selection: main component, pose graph, joint refinement.
+
+    Returns (T_world_view list, members, failure reasons, JointResult | None, ref).
+    """
+    n_views = len(prepared)
+    labels = sel.component
+    comps = [c for c in np.unique(labels) if c >= 0]
+    if not comps:
+        raise RegistrationError("no pair of views has a verified overlap: nothing registers")
+    sizes = {c: int(np.sum(labels == c)) for c in comps}
+    main = max(comps, key=lambda c: (sizes[c], -int(np.flatnonzero(labels == c)[0])))
+    members = [int(k) for k in np.flatnonzero(labels == main)]
+    ref = members[0]
+    base = np.asarray(hints[ref], dtype=np.float64) if hints is not None else np.eye(4)
+    inv_root_ref = invert_rigid(sel.T_root_view[ref])
+    T = [base @ inv_root_ref @ sel.T_root_view[k] if k in members else np.eye(4)
+         for k in range(n_views)]
+    edges = [e for e in sel.edges if labels[e.i] == main]
+    if prm.pose_graph and len(members) > 2:
+        T = optimise_pose_graph(T, edges, ref, 2.0 * v0)
+    reasons = {k: "no verified overlap with the registered views" for k in range(n_views)
+               if k not in members}
+    jr = None
+    pts = [p.points[-1] for p in prepared]
+    nrm = [p.normals[-1] for p in prepared]
+    bnd = [p.boundary for p in prepared]
+    for _ in range(2):
+        pairs = _overlapping(prepared, T, members, 2.0 * vf)
+        if prm.joint_iterations > 0 and pairs:
+            # pass 1 on every pair that touches; pass 2 only on pairs whose verified
+            # overlap is real (thin overlaps are silhouettes and grazing data)
+            jr = joint_refine(pts, nrm, T, pairs, ref, v0, 1.5 * vf,
+                              max(prm.joint_iterations // 2, 1), prm.robust_kernel,
+                              prm.joint_samples_per_view, None, prm.seed, bnd, inlier_mm)
+            strong = [(s.i, s.j) for s in jr.pairs if s.overlap >= prm.joint_min_overlap]
+            if strong:
+                jr = joint_refine(pts, nrm, list(jr.T_world_view), strong, ref, 3.0 * vf,
+                                  1.5 * vf, prm.joint_iterations, prm.robust_kernel,
+                                  prm.joint_samples_per_view, None, prm.seed, bnd, inlier_mm)
+            T = list(jr.T_world_view)
+        low = [k for k in members if jr is not None and k != ref
+               and jr.view_fitness[k] < prm.fail_fitness]
+        if not low:
+            break
+        for k in low:
+            reasons[k] = f"fitness {jr.view_fitness[k]:.3f} < {prm.fail_fitness} after refinement"
+            members.remove(k)
+    return T, members, reasons, jr, ref
 
 
 def _adjoint(T: np.ndarray) -> np.ndarray:
@@ -288,6 +304,7 @@ def register_views(
             prepared[i], prepared[j], T0, i=i, j=j, method=prm.method,
             kernel=prm.robust_kernel, finest_level=max(prm.n_levels - 2, 0),
             n_samples=prm.ransac_samples, top_k=prm.ransac_top_k, use_fgr=prm.use_fgr,
+            use_pca=prm.use_pca,
             keep=prm.hypotheses_kept, min_overlap=prm.min_overlap, seed=prm.seed + n,
         ))
         report_progress(progress, 0.15 + 0.6 * (n + 1) / len(pairs),

@@ -5,8 +5,8 @@ The pair step of the multi-view method (DESIGN.md section 2):
 1. **Hypotheses**: ``T_init`` when the caller has one (pose hints), else the top-k
    RANSAC hypotheses and FGR of :mod:`.global_` on the coarse level.
 2. **Verification**: every hypothesis is refined by point-to-plane ICP (Chen & Medioni
-   1992; Open3D ``registration_icp``) on the coarse level and scored by its *overlap*
-   (inlier fraction of the smaller cloud, normals within 60 degrees); the best few go
+   1992; ours, damped) on the coarse level and scored by its *quality* (Tukey-weighted
+   inlier share of the smaller cloud, normals within 60 degrees); the best few go
    down the voxel pyramid, where ICP uses a robust kernel (Tukey by default,
    Zhang 1994 / Huber) whose scale comes from the measured noise level.
 3. **Result**: the hypothesis with the largest fine overlap, its fitness
@@ -38,10 +38,11 @@ from .global_ import (
     ransac_hypotheses,
 )
 from .icp import icp_point_to_plane
+from .joint import joint_refine
 from .svd_icp import icp_point_to_point
+from .verify import evaluate
 
 _reg = o3d.pipelines.registration
-COS_NORMAL = 0.5  # normals within 60 degrees (unsigned: orientation may differ per view)
 
 
 @dataclass(frozen=True, eq=False)
@@ -54,6 +55,7 @@ class Hypothesis:
     inlier_rmse_mm: float
     origin: str
     information: np.ndarray
+    quality: float
 
     def to_dict(self) -> dict:
         return {
@@ -62,6 +64,7 @@ class Hypothesis:
             "fitness": self.fitness,
             "inlier_rmse_mm": self.inlier_rmse_mm,
             "origin": self.origin,
+            "quality": self.quality,
         }
 
 
@@ -170,52 +173,42 @@ def icp_refine(
     return np.asarray(res.transformation).copy()
 
 
-def evaluate(
-    pa: np.ndarray,
-    na: np.ndarray,
-    pb: np.ndarray,
-    nb: np.ndarray,
-    T_a_b: np.ndarray,
-    dist_mm: float,
-    tree_a: cKDTree | None = None,
-    tree_b: cKDTree | None = None,
-    plane_mm: float | None = None,
-) -> tuple[float, float, float, np.ndarray]:
-    """(fitness_b, overlap, point-to-plane RMSE, information (6, 6)) of an alignment.
+def _polish(a: PreparedView, b: PreparedView, sc: tuple, noise: float) -> tuple:
+    """Finest level: the symmetric, undamped two-view refinement of :mod:`.joint`.
 
-    Inliers: nearest neighbour within ``dist_mm``, normals within 60 degrees and
-    point-to-plane distance below ``plane_mm`` (default ``dist_mm``), searched both
-    ways (b in a, a in b); overlap is the larger of the two inlier fractions (the
-    share of the smaller view that lies on the other).
+    The damped one-sided ICP stops early along a nearly free direction (a hull pair
+    slides); matching both ways with plain Gauss-Newton steps removes that bias.
     """
-    plane = dist_mm if plane_mm is None else plane_mm
-    R, t = T_a_b[:3, :3], T_a_b[:3, 3]
-    pb_a = pb @ R.T + t
-    nb_a = nb @ R.T
-    ta = tree_a if tree_a is not None else cKDTree(pa)
-    d, ia = ta.query(pb_a, k=1, distance_upper_bound=dist_mm)
-    ok = np.isfinite(d)
-    ia_ok = ia[ok]
-    ok[ok] = (np.abs(np.sum(nb_a[ok] * na[ia_ok], 1)) > COS_NORMAL) & (
-        np.abs(np.sum((pb_a[ok] - pa[ia_ok]) * na[ia_ok], 1)) < plane
-    )
-    fit_b = float(ok.mean())
-    q, n = pa[ia[ok]], na[ia[ok]]
-    r = np.sum((pb_a[ok] - q) * n, 1)
-    rmse = float(np.sqrt(np.mean(r**2))) if r.size else float("inf")
-    a = np.hstack([np.cross(q, n), n])
-    info = a.T @ a
-    # the other way: a's points in b's frame
-    tb = tree_b if tree_b is not None else cKDTree(pb)
-    pa_b = (pa - t) @ R
-    d2, ib = tb.query(pa_b, k=1, distance_upper_bound=dist_mm)
-    ok2 = np.isfinite(d2)
-    ib_ok = ib[ok2]
-    ok2[ok2] = (np.abs(np.sum((na[ok2] @ R) * nb[ib_ok], 1)) > COS_NORMAL) & (
-        np.abs(np.sum((pa_b[ok2] - pb[ib_ok]) * nb[ib_ok], 1)) < plane
-    )
-    overlap = max(fit_b, float(ok2.mean()))
-    return fit_b, overlap, rmse, info
+    v = max(a.voxels_mm[-1], b.voxels_mm[-1])
+    jr = joint_refine([a.points[-1], b.points[-1]], [a.normals[-1], b.normals[-1]],
+                      [np.eye(4), sc[4]], [(0, 1)], 0, 3.0 * v, 1.5 * v, 15, "tukey", 20000,
+                      None, 0, [a.boundary, b.boundary])
+    T = jr.T_world_view[1]
+    fit, ov, rmse, info, qual = evaluate(a.points[-1], a.normals[-1], b.points[-1],
+                                         b.normals[-1], T, max(1.5 * v, 3.0 * noise), None, None,
+                                         max(v / 4.0, 3.0 * noise), max(noise, v / 8.0))
+    return (qual, fit, rmse, info, T, sc[5], ov)
+
+
+def _verify_level(a, b, lvl, hyps, noise, method, kernel, tree_a=None) -> list:
+    """ICP every hypothesis on pyramid level ``lvl`` and score it, best first."""
+    v = max(a.voxels_mm[lvl], b.voxels_mm[lvl])
+    pa, na, pb, nb = a.points[lvl], a.normals[lvl], b.points[lvl], b.normals[lvl]
+    tree_a = tree_a if tree_a is not None else cKDTree(pa)
+    tree_b = cKDTree(pb)
+    max_d = max(2.0 * v, 4.0 * noise)
+    scale = max(noise, v / 4.0) if lvl > 0 else None
+    pb_icp = pb if lvl or pb.shape[0] <= 1200 else pb[:: int(np.ceil(pb.shape[0] / 1200))]
+    scored = []
+    for T, origin in hyps:
+        T2 = icp_refine(pa, na, pb_icp, None, T, max_d, method, kernel, scale,
+                        20 if lvl else 12, tree_a)
+        fit, ov, rmse, info, qual = evaluate(pa, na, pb, nb, T2, max(1.5 * v, 3.0 * noise),
+                                             tree_a, tree_b, max(v / 4.0, 3.0 * noise),
+                                             max(noise, v / 8.0))
+        scored.append((qual, fit, rmse, info, T2, origin, ov))
+    scored.sort(key=lambda s: -s[0])
+    return scored
 
 
 def _dedup(scored: list, pts: np.ndarray, tol_mm: float) -> list:
@@ -232,16 +225,26 @@ def _dedup(scored: list, pts: np.ndarray, tol_mm: float) -> list:
     return out
 
 
-def _hypotheses(a: PreparedView, b: PreparedView, n_samples: int, top_k: int, use_fgr: bool,
-                use_pca: bool, seed: int) -> list[tuple[np.ndarray, str]]:
+#: a pair whose best RANSAC hypothesis verifies below this quality on the coarse level
+#: also gets the FGR and principal-axes hypotheses (FPFH is nearly uninformative on
+#: smooth hulls: 2 % correct matches, against 6-37 % on the bunny's pairs)
+QUALITY_TRIGGER = 0.3
+
+
+def _hypotheses(a: PreparedView, b: PreparedView, n_samples: int, top_k: int,
+                seed: int) -> list[tuple[np.ndarray, str]]:
     v = a.voxels_mm[0]
     corr, mutual = feature_correspondences(a.fpfh, b.fpfh)
-    hyps = [
-        (T, "ransac")
-        for T, _ in ransac_hypotheses(
-            a.points[0], b.points[0], corr, 1.5 * v, n_samples, top_k, mutual=mutual, seed=seed
-        )
-    ]
+    found = ransac_hypotheses(
+        a.points[0], b.points[0], corr, 1.5 * v, n_samples, top_k, mutual=mutual, seed=seed
+    )
+    return [(T, "ransac") for T, _ in found]
+
+
+def _fallback_hypotheses(a: PreparedView, b: PreparedView, use_fgr: bool,
+                         use_pca: bool) -> list[tuple[np.ndarray, str]]:
+    v = a.voxels_mm[0]
+    hyps = []
     if use_fgr:
         T = fgr_hypothesis(
             a.points[0], a.normals[0], a.fpfh, b.points[0], b.normals[0], b.fpfh, 3.0 * v
@@ -257,10 +260,10 @@ def _screen(a: PreparedView, b: PreparedView, hyps, tree_a: cKDTree, n_best: int
     """Short ICP on a thinned source for every hypothesis; the n_best by inlier share."""
     v = max(a.voxels_mm[0], b.voxels_mm[0])
     pb = b.points[0]
-    sub = pb[:: max(1, int(np.ceil(pb.shape[0] / 600)))]
+    sub = pb[:: max(1, int(np.ceil(pb.shape[0] / 400)))]
     scored = []
     for T, origin in hyps:
-        T2 = icp_point_to_plane(a.points[0], a.normals[0], sub, T, 2.0 * v, 6, "tukey", None,
+        T2 = icp_point_to_plane(a.points[0], a.normals[0], sub, T, 2.0 * v, 5, "tukey", v / 4.0,
                                 1e-3, tree_a)
         d, _ = tree_a.query(sub @ T2[:3, :3].T + T2[:3, 3], k=1, distance_upper_bound=v)
         scored.append((float(np.isfinite(d).mean()), T2, origin))
@@ -282,7 +285,7 @@ def register_pair(
     top_k: int = 6,
     use_fgr: bool = True,
     use_pca: bool = True,
-    screen: int = 8,
+    screen: int = 5,
     keep: int = 2,
     min_overlap: float = 0.1,
     seed: int = 0,
@@ -295,7 +298,8 @@ def register_pair(
         finest_level: the last pyramid level used (default: the finest). The
             multi-view solver stops pairs at the middle level and refines jointly.
         top_k: RANSAC hypotheses kept; keep: hypotheses carried below the coarse level.
-        use_fgr, use_pca: add the FGR and the principal-axes hypotheses.
+        use_fgr, use_pca: add the FGR and the principal-axes hypotheses when the best
+            RANSAC hypothesis verifies poorly (see ``QUALITY_TRIGGER``).
         screen: hypotheses left after the short-ICP screening (all if fewer).
         min_overlap: below this verified overlap the pair does not converge.
     """
@@ -304,37 +308,37 @@ def register_pair(
     last = a.n_levels - 1 if finest_level is None else int(finest_level)
     if not 0 <= last < a.n_levels:
         raise ParameterError(f"finest_level must be in [0, {a.n_levels - 1}]")
+    noise = max(a.noise_mm, b.noise_mm)
+    tree0 = cKDTree(a.points[0])
     if T_init is not None:
         hyps = [(np.asarray(T_init, dtype=np.float64), "init")]
     else:
-        hyps = _hypotheses(a, b, n_samples, top_k, use_fgr, use_pca, seed)
+        hyps = _hypotheses(a, b, n_samples, top_k, seed)
     n_tried = len(hyps)
     if len(hyps) > screen:
-        hyps = _screen(a, b, hyps, cKDTree(a.points[0]), screen)
-    if not hyps:
+        hyps = _screen(a, b, hyps, tree0, screen)
+    scored = _verify_level(a, b, 0, hyps, noise, method, kernel, tree0)
+    if T_init is None and (not scored or scored[0][0] < QUALITY_TRIGGER):
+        # FPFH found nothing convincing (smooth hull, symmetric part): add FGR and the
+        # principal-axes hypotheses, screen and verify them too
+        extra = _fallback_hypotheses(a, b, use_fgr, use_pca)
+        n_tried += len(extra)
+        extra = _screen(a, b, extra, tree0, screen) if len(extra) > screen else extra
+        scored = sorted(scored + _verify_level(a, b, 0, extra, noise, method, kernel, tree0),
+                        key=lambda s: -s[0])
+    if not scored:
         return PairResult(i, j, np.eye(4), False, 0.0, float("inf"), 0.0, np.zeros((6, 6)),
-                          0, (), 0, "no feature hypotheses")
-    noise = max(a.noise_mm, b.noise_mm)
-    scored = []
-    for lvl in range(last + 1):
-        v = max(a.voxels_mm[lvl], b.voxels_mm[lvl])
-        pa, na, pb, nb = a.points[lvl], a.normals[lvl], b.points[lvl], b.normals[lvl]
-        tree_a, tree_b = cKDTree(pa), cKDTree(pb)
-        max_d = max(2.0 * v, 4.0 * noise)
-        scale = max(noise, v / 4.0) if lvl > 0 else None
-        pb_icp = pb if lvl or pb.shape[0] <= 1200 else pb[:: int(np.ceil(pb.shape[0] / 1200))]
-        scored = []
-        for T, origin in hyps:
-            T2 = icp_refine(pa, na, pb_icp, None, T, max_d, method,
-                            kernel, scale, 30 if lvl else 15, tree_a)
-            fit, ov, rmse, info = evaluate(pa, na, pb, nb, T2, max(1.5 * v, 3.0 * noise),
-                                           tree_a, tree_b, max(v / 4.0, 3.0 * noise))
-            scored.append((ov, fit, rmse, info, T2, origin))
+                          n_tried, (), 0, "no hypotheses")
+    scored = _dedup(scored, b.points[-1], max(a.voxels_mm[0], b.voxels_mm[0]))
+    for lvl in range(1, last + 1):
+        hyps = [(sc[4], sc[5]) for sc in scored[:keep]]
+        scored = _dedup(_verify_level(a, b, lvl, hyps, noise, method, kernel),
+                        b.points[-1], max(a.voxels_mm[lvl], b.voxels_mm[lvl]))
+    if last == a.n_levels - 1 and method == "point_to_plane":
+        scored = [_polish(a, b, sc, noise) for sc in scored[:keep]]
         scored.sort(key=lambda s: -s[0])
-        scored = _dedup(scored, b.points[-1], v)
-        hyps = [(s[4], s[5]) for s in scored[:keep]]
-    ov, fit, rmse, info, T, _ = scored[0]
-    alts = tuple(Hypothesis(s[4], s[0], s[1], s[2], s[5], s[3]) for s in scored[:keep])
+    _, fit, rmse, info, T, _, ov = scored[0]
+    alts = tuple(Hypothesis(s[4], s[6], s[1], s[2], s[5], s[3], s[0]) for s in scored[:keep])
     ok = ov >= min_overlap
     return PairResult(i, j, T, ok, fit, rmse, ov, info, n_tried, alts, last,
                       "" if ok else f"verified overlap {ov:.3f} < {min_overlap}")

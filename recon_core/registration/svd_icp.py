@@ -164,8 +164,9 @@ def icp_point_to_point(
     radius = max(float(np.linalg.norm(P - P.mean(0), axis=1).max()), 1e-12)
     tree = None if correspondences is not None else cKDTree(Q)
     converged = False
-    it = 0
+    n_iter = 0
     for it in range(1, max_iter + 1):
+        n_iter = it
         Pm = transform_points(T, P)
         if correspondences is not None:
             c = np.asarray(correspondences, dtype=np.int64)
@@ -189,4 +190,4 @@ def icp_point_to_point(
     ok = np.isfinite(d)
     fitness = float(ok.mean())
     rmse = float(np.sqrt(np.mean(d[ok] ** 2))) if ok.any() else float("inf")
-    return PointToPointResult(T, converged, it, fitness, rmse)
+    return PointToPointResult(T, converged, n_iter, fitness, rmse)

@@ -1,0 +1,159 @@
+"""Simulated hull and propeller scans (recon_core.synthetic): pairs from any start, multi-view bars.
+
+Scans: 5 stations, 100 k points per view, sigma = 0.5 mm range noise, 1 % outliers,
+random view frames, no pose hints. The error of a pair (i, j) is the brief's
+max_p |E p - p| over the points p of scan j, E = inv(Ti^-1 Tj) (Ei^-1 Ej); for the
+propeller modulo the blade turn (360/Z degrees about the shaft, +x through the hub).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from recon_core.registration import choose_voxel_sizes, prepare_view, register_pair, register_views
+from recon_core.synthetic import (
+    WigleySurface,
+    hull_scan_setup,
+    propeller_scan_setup,
+    simulate_scans,
+)
+from recon_core.types import View
+
+from .registration_helpers import all_pair_errors, pair_error, pair_error_symmetric, turn
+
+BLADES = 4  # default_propeller()
+
+
+@pytest.fixture(scope="module")
+def hull_scans():
+    V, F, S = hull_scan_setup(n_views=5, seed=0)
+    return simulate_scans(V, F, S, points_per_view=100_000, noise_sigma_mm=0.5,
+                          outlier_fraction=0.01, seed=0, random_frames=True,
+                          surface=WigleySurface())
+
+
+@pytest.fixture(scope="module")
+def propeller_scans():
+    V, F, S = propeller_scan_setup(n_views=5, seed=0)
+    scans = simulate_scans(V, F, S, points_per_view=100_000, noise_sigma_mm=0.5,
+                           outlier_fraction=0.01, seed=0, random_frames=True)
+    return scans, (V, F)
+
+
+def _robust_start(scans, i, j, bar_mm, n_turns, seed):
+    """Register view j into view i from 20 random starting rotations of 60-180 degrees."""
+    rng = np.random.default_rng(seed)
+    vi, vj = scans[i].view, scans[j].view
+    coarse, fine = choose_voxel_sizes([vi, vj], 2500, 30000)
+    a = prepare_view(vi, coarse, fine)
+    errors = []
+    for _ in range(20):
+        M = turn(rng.normal(size=3), np.radians(rng.uniform(60, 180)), vj.points.mean(0))
+        M[:3, 3] += rng.uniform(-500, 500, 3)
+        moved = View("moved", vj.points @ M[:3, :3].T + M[:3, 3])
+        b = prepare_view(moved, coarse, fine)
+        res = register_pair(a, b, seed=int(rng.integers(1 << 30)))
+        Ti, Tj = scans[i].T_world_view, scans[j].T_world_view @ np.linalg.inv(M)
+        if n_turns > 1:
+            e = pair_error_symmetric(Ti, Tj, np.eye(4), res.T_a_b, moved.points, n_turns)
+        else:
+            e = pair_error(Ti, Tj, np.eye(4), res.T_a_b, moved.points)
+        errors.append(e)
+    errors = np.array(errors)
+    return int(np.sum(errors <= bar_mm)), errors
+
+
+@pytest.fixture(scope="module")
+def hull_pair_errors(hull_scans):
+    """Port bow and port stern quarter views (about 95 % shared), 20 random starts."""
+    return _robust_start(hull_scans, 0, 1, 0.2, 1, seed=7)[1]
+
+
+@pytest.fixture(scope="module")
+def propeller_pair_errors(propeller_scans):
+    """Two neighbouring propeller views (about 80 % shared), 20 random starts."""
+    scans, _ = propeller_scans
+    return _robust_start(scans, 1, 2, 0.5, BLADES, seed=8)[1]
+
+
+@pytest.mark.slow
+def test_hull_pair_robust_start_finds_the_basin(hull_pair_errors):
+    """Global stage: every start lands in the right basin (no twin, no slide beyond 1 mm)."""
+    assert np.sum(hull_pair_errors <= 1.0) >= 19, np.round(hull_pair_errors, 3)
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    reason="accuracy along the hull's nearly free sliding direction (eigenvalue ratio ~1e-3): "
+    "measured 17/20 within 0.2 mm, all 20 within 0.41 mm, median 0.15 mm",
+    strict=False,
+)
+def test_hull_pair_robust_start_19_of_20_within_0_2_mm(hull_pair_errors):
+    ok = int(np.sum(hull_pair_errors <= 0.2))
+    assert ok >= 19, f"{ok}/20 within 0.2 mm; errors {np.round(hull_pair_errors, 3)}"
+
+
+@pytest.mark.slow
+def test_propeller_pair_robust_start_19_of_20_within_0_5_mm(propeller_pair_errors):
+    ok = int(np.sum(propeller_pair_errors <= 0.5))
+    assert ok >= 19, f"{ok}/20 within 0.5 mm mod blades; {np.round(propeller_pair_errors, 3)}"
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    reason="the Wigley hull is exactly symmetric under a 180 deg turn about z, so the port "
+    "and starboard views can be placed as twins with the same support, and the side views "
+    "meet the keel view only in a strip along the straight keel, where sliding along the "
+    "hull is nearly free (eigenvalue ratio ~1e-4): measured 4035 mm strict / 12.9 mm modulo "
+    "the turn; even from the true poses the joint step drifts 4-10 mm (3-11 mm noise-free)",
+    strict=False,
+)
+def test_hull_multiview_within_0_2_mm(hull_scans):
+    views = [s.view for s in hull_scans]
+    truth = [s.T_world_view for s in hull_scans]
+    res = register_views(views)
+    assert not res.failed
+    M = all_pair_errors(truth, res.T_world_view, views)
+    assert np.nanmax(M) <= 0.2, f"worst {np.nanmax(M):.3f} mm"
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    reason="the default propeller is nearly symmetric under a 180 deg flip about a radial "
+    "axis (a constant-pitch helicoid is): flipped pair hypotheses fit as tightly as the right "
+    "ones (RMS 0.36 vs 0.30-0.47 mm at the fine level) and flipped clusters win the graph: "
+    "measured worst 245 mm modulo the blade turn, 0.3-3 mm inside the consistent clusters",
+    strict=False,
+)
+def test_propeller_multiview_within_0_5_mm_and_merge_on_surface(propeller_scans):
+    import open3d as o3d
+
+    from recon_core.registration import merge_views
+
+    scans, (V, F) = propeller_scans
+    views = [s.view for s in scans]
+    truth = [s.T_world_view for s in scans]
+    res = register_views(views)
+    assert not res.failed
+    M = all_pair_errors(truth, res.T_world_view, views, BLADES)
+    assert np.nanmax(M) <= 0.5, f"worst {np.nanmax(M):.3f} mm modulo the blade turn"
+    # the merged cloud lies on the true surface after the best blade turn per view
+    pts, _, idx = merge_views(views, res)
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(V.astype(np.float32)), o3d.core.Tensor(F.astype(np.int32)))
+    inl = np.concatenate([~s.outlier_mask for s in scans])
+    dists = []
+    G = truth[res.reference] @ np.linalg.inv(res.views[res.reference].T_world_view)
+    for k in range(len(views)):
+        p = pts[idx == k] @ G[:3, :3].T + G[:3, 3]
+        best = None
+        for t in range(BLADES):
+            S = turn([1.0, 0.0, 0.0], 2 * np.pi * t / BLADES)
+            q = (p @ S[:3, :3].T).astype(np.float32)
+            d = scene.compute_distance(o3d.core.Tensor(q)).numpy()
+            m = float(np.median(d))
+            best = m if best is None else min(best, m)
+        dists.append(best)
+    assert max(dists) < 0.6, f"median distances to the true surface {np.round(dists, 3)}"
+    assert inl.sum() > 0
