@@ -280,8 +280,10 @@ def _post_job(host: str, key: str, scan: bytes) -> bytes:
             f"Content-Length: {len(body)}\r\n\r\n").encode() + body
 
 
-async def _load(base: str, clients: int, per_client: int, make: Any) -> list[float]:
-    """``clients`` connections, each sending ``per_client`` requests one after another."""
+async def _load(base: str, clients: int, per_client: int,
+                make: Any) -> tuple[list[float], float]:
+    """``clients`` connections, each sending ``per_client`` requests one after another;
+    returns the latencies and the wall time of the whole load."""
     u = httpx.URL(base)
     conns = [RawConn(u.host, int(u.port or 80)) for _ in range(clients)]
     await asyncio.gather(*(c.open() for c in conns))
@@ -295,12 +297,13 @@ async def _load(base: str, clients: int, per_client: int, make: Any) -> list[flo
             lat.append(time.perf_counter() - t)
             assert status < 400, body[:300]
 
+    t0 = time.perf_counter()
     try:
         await asyncio.gather(*(one(c, k) for k, c in enumerate(conns)))
     finally:
         for c in conns:
             c.close()
-    return lat
+    return lat, time.perf_counter() - t0
 
 
 def bench_latency(base: str, key: str, clients: int, repeats: int) -> dict[str, Any]:
@@ -314,17 +317,19 @@ def bench_latency(base: str, key: str, clients: int, repeats: int) -> dict[str, 
             ids.append(r.json()["id"])
     gets = [_get(host, f"/v1/jobs/{i}", key) for i in ids]
     health = _get(host, "/healthz", None)
-    rows: dict[str, list[tuple[float, float]]] = {"healthz": [], "post_job": [], "get_job": []}
+    rows: dict[str, list[tuple[float, float, float]]] = {"healthz": [], "post_job": [],
+                                                          "get_job": []}
     for _ in range(repeats):
         for name, fn, n in (("healthz", lambda k, i: health, 40),
                             ("post_job", lambda k, i: post, 4),
                             ("get_job", lambda k, i: gets[(k + i) % len(gets)], 20)):
-            lat = asyncio.run(_load(base, clients, n, fn))
-            rows[name].append((_pct(lat, 0.5), _pct(lat, 0.99)))
+            lat, wall = asyncio.run(_load(base, clients, n, fn))
+            rows[name].append((_pct(lat, 0.5), _pct(lat, 0.99), len(lat) / wall))
     out: dict[str, Any] = {"clients": clients, "repeats": repeats}
     for name, vals in rows.items():
         out[name] = {"p50_ms": 1000 * statistics.median(v[0] for v in vals),
-                     "p99_ms": 1000 * statistics.median(v[1] for v in vals)}
+                     "p99_ms": 1000 * statistics.median(v[1] for v in vals),
+                     "req_per_s": statistics.median(v[2] for v in vals)}
     for name in ("post_job", "get_job"):
         out[name]["p50_vs_healthz"] = out[name]["p50_ms"] / out["healthz"]["p50_ms"]
     return out
@@ -398,6 +403,8 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--jobs", type=int, default=60)
     ap.add_argument("--dir", type=Path, default=None, help="scratch directory (default /tmp)")
+    ap.add_argument("--only", nargs="+", choices=("upload", "queue", "latency"),
+                    default=["upload", "queue", "latency"])
     a = ap.parse_args()
     tmp = Path(tempfile.mkdtemp(prefix="hullscan-bench-", dir=a.dir))
     logs = tmp / "logs"
@@ -412,33 +419,48 @@ def main() -> None:
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version(),
                     "platform": platform.platform()}}
     try:
-        results["upload"] = bench_upload(st, api, base, key, a.upload_gib, a.chunk_mib)
-        results["queue"] = bench_queue(st, base, key, a.jobs, logs)
-        results["latency"] = bench_latency(base, key, a.clients, a.repeats)
+        if "upload" in a.only:
+            results["upload"] = bench_upload(st, api, base, key, a.upload_gib, a.chunk_mib)
+        if "queue" in a.only:
+            results["queue"] = bench_queue(st, base, key, a.jobs, logs)
+        if "latency" in a.only:
+            results["latency"] = bench_latency(base, key, a.clients, a.repeats)
     finally:
         api.stop()
         if pg:
             drop_pg(pg)
         shutil.rmtree(tmp, ignore_errors=True)
-    u, q, lat = results["upload"], results["queue"], results["latency"]
     print(f"service benchmarks ({a.profile}, {os.cpu_count()} cores)")
+    if "upload" in results:
+        _print_upload(results["upload"])
+    if "latency" in results:
+        _print_latency(results["latency"])
+    if "queue" in results:
+        q = results["queue"]
+        print(f"{'queue (2 workers)':<28}{q['jobs_per_min']:8.1f} jobs/min  (in-process "
+              f"{q['inproc_jobs_per_min']:.1f}, ratio {q['ratio_queue_vs_inproc']:.2f})")
+    out = ROOT / "bench" / "results"
+    out.mkdir(parents=True, exist_ok=True)
+    name = "service.json" if len(a.only) == 3 else f"service-{'-'.join(a.only)}.json"
+    (out / name).write_text(json.dumps(results, indent=2))
+
+
+def _print_upload(u: dict[str, Any]) -> None:
     print(f"{'upload':<28}{u['bytes'] / 2**30:.2f} GiB in {u['chunk_bytes'] >> 20} MiB chunks")
     print(f"{'  throughput':<28}{u['upload_MBps']:8.1f} MB/s  (write+hash baseline "
           f"{u['baseline_write_hash_MBps']:.1f} MB/s, ratio {u['ratio_upload_vs_baseline']:.2f})")
     print(f"{'  complete':<28}{u['complete_s']:8.2f} s")
     print(f"{'  API RSS idle/10%/peak':<28}{u['api_rss_idle_MB']:8.1f} / "
           f"{u['api_rss_peak_first10pct_MB']:.1f} / {u['api_rss_peak_MB']:.1f} MB")
+
+
+def _print_latency(lat: dict[str, Any]) -> None:
     for name in ("healthz", "post_job", "get_job"):
         row = lat[name]
         extra = f"  ({row['p50_vs_healthz']:.1f}x healthz p50)" if "p50_vs_healthz" in row else ""
         label = f"{name} @{lat['clients']}"
         print(f"{label:<28}p50 {row['p50_ms']:7.1f} ms  "
-              f"p99 {row['p99_ms']:7.1f} ms{extra}")
-    print(f"{'queue (2 workers)':<28}{q['jobs_per_min']:8.1f} jobs/min  (in-process "
-          f"{q['inproc_jobs_per_min']:.1f}, ratio {q['ratio_queue_vs_inproc']:.2f})")
-    out = ROOT / "bench" / "results"
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "service.json").write_text(json.dumps(results, indent=2))
+              f"p99 {row['p99_ms']:7.1f} ms  {row['req_per_s']:6.0f} req/s{extra}")
 
 
 if __name__ == "__main__":

@@ -23,7 +23,7 @@ from sqlalchemy import delete, select
 from sqlalchemy.orm import Session
 
 from .errors import Conflict
-from .models import Artifact, Job, JobInput, StageRun, Step, Upload, utcnow
+from .models import Artifact, Job, JobInput, StageRun, Step, Upload, new_id, utcnow
 
 STAGES: tuple[str, ...] = (
     "ingest", "register", "filter", "mesh", "fit", "deviation", "export", "report",
@@ -75,23 +75,21 @@ def create_job(s: Session, *, tenant_id: str, inputs: list[InputSpec], params: d
                fingerprint: str | None, job_id: str | None = None) -> tuple[Job, list[StepRef]]:
     """A queued job, its inputs and stages, and the first step (ingest, phase 0)."""
     now = utcnow()
-    job = Job(tenant_id=tenant_id, status="queued", run=1, params=params,
-              start_stage=STAGES[0], until_stage=until, current_stage=STAGES[0],
-              callback_url=callback_url, idempotency_key=idempotency_key,
-              fingerprint=fingerprint, created_at=now, updated_at=now)
-    if job_id:
-        job.id = job_id
-    s.add(job)
-    s.flush()
-    for k, inp in enumerate(inputs):
-        s.add(JobInput(job_id=job.id, position=k, name=inp.name, path=inp.path,
-                       sha256=inp.sha256, size=inp.size, unit=inp.unit))
+    job = Job(id=job_id or new_id(), tenant_id=tenant_id, status="queued", run=1,
+              params=params, start_stage=STAGES[0], until_stage=until,
+              current_stage=STAGES[0], callback_url=callback_url,
+              idempotency_key=idempotency_key, fingerprint=fingerprint, seq=0,
+              created_at=now, updated_at=now)
+    job.inputs = [JobInput(position=k, name=inp.name, path=inp.path, sha256=inp.sha256,
+                           size=inp.size, unit=inp.unit) for k, inp in enumerate(inputs)]
     todo = set(stages_between(STAGES[0], until))
-    for k, name in enumerate(STAGES):
-        s.add(StageRun(job_id=job.id, name=name, position=k,
-                       status=("queued" if k == 0 else "pending") if name in todo else "skipped"))
+    job.stages = [StageRun(name=name, position=k, progress=0.0,
+                           status=("queued" if k == 0 else "pending") if name in todo
+                           else "skipped") for k, name in enumerate(STAGES)]
+    job.artifacts = []
+    s.add(job)
     step = _first_step(s, job, STAGES[0])
-    s.flush()
+    s.flush()  # one flush: the unit of work orders the inserts (jobs first)
     return job, [(step.id, step.kind, step.stage)]
 
 

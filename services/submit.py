@@ -117,8 +117,7 @@ def submit_job(settings: Settings, storage: Storage, tenant_id: str, *, params: 
                                     until=params.get("until", "report"),
                                     callback_url=callback, idempotency_key=key,
                                     fingerprint=fingerprint, job_id=job_id)
-            s.flush()
-            out = _rows(s, job.id)
+            out = JobRows(job, list(job.stages), list(job.inputs), [])
     except IntegrityError:
         storage.delete_prefix(f"jobs/{job_id}")
         if key:
