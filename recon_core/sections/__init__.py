@@ -13,7 +13,7 @@
 """
 
 from .blade import BladeSectionParams, blade_parameters, design_mid_chord
-from .curves import fit_blade_section_curves, section_loop, section_loop_3d
+from .curves import blade_loops, fit_blade_section_curves, section_loop, section_loop_3d
 from .cylindrical import cylindrical_section, cylindrical_sections, polar_coordinates, unroll, wrap
 from .export import read_sections_json, write_sections_csv, write_sections_json
 from .offsets import (
@@ -30,7 +30,7 @@ from .propeller import BladeTable, blade_offsets, blade_table, split_by_blade, w
 from .section import Section
 
 __all__ = [
-    "BladeSectionParams", "BladeTable", "OffsetsTable", "Section", "blade_offsets",
+    "BladeSectionParams", "BladeTable", "OffsetsTable", "Section", "blade_loops", "blade_offsets",
     "blade_parameters", "blade_table", "buttocks", "cylindrical_section",
     "cylindrical_sections", "design_mid_chord", "fit_blade_section_curves", "half_breadths",
     "offsets_table", "plane_sections", "polar_coordinates", "read_offsets_csv",

@@ -87,7 +87,9 @@ def chain_segments(segments: np.ndarray, n_nodes: int) -> list[tuple[np.ndarray,
     seg = seg[seg[:, 0] != seg[:, 1]]
     if seg.shape[0] == 0:
         return []
-    seg = np.unique(np.sort(seg, axis=1), axis=0)
+    lo, hi = np.minimum(seg[:, 0], seg[:, 1]), np.maximum(seg[:, 0], seg[:, 1])
+    key = np.unique(lo * np.int64(n_nodes) + hi)  # integer keys: far faster than axis=0
+    seg = np.stack([key // n_nodes, key % n_nodes], axis=1)
     seg, origin = _split_high_degree(seg, n_nodes)
     n = origin.shape[0]
     ends = np.concatenate([seg[:, 0], seg[:, 1]])

@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import FittingError, ParameterError
-from .blade import BladeSectionParams, _chord_frame, _fill, _segments, side_curves
+from .blade import BladeSectionParams, _chord_frame, _fill, _segments, blade_parameters, side_curves
 from .cylindrical import wrap
 
 
@@ -66,3 +66,39 @@ def fit_blade_section_curves(loops: list[np.ndarray], tol_mm: float = 0.05, degr
         raise FittingError("no section loops to fit")
     return fit_curves_common([np.asarray(p, dtype=np.float64) for p in loops], degree=degree,
                              tol_mm=tol_mm, max_ctrl=max_ctrl, closed=False, fixed_ends=True)
+
+
+def blade_loops(mesh, T_world_prop: np.ndarray, blade_count: int, tip_radius_mm: float,
+                r_over_R, n_side: int = 80) -> tuple[np.ndarray, list[list[BladeSectionParams | None]]]:
+    """Resampled section loops of every blade for the skinning route.
+
+    Returns ``loops`` (Z, M, 2 n_side − 1, 3) world points (NaN where a section could not
+    be analysed) and the per-radius, per-blade parameters used to lay them out.
+    """
+    from .cylindrical import cylindrical_sections, unroll
+    from .propeller import blade_offsets, split_by_blade
+
+    T = np.asarray(T_world_prop, dtype=np.float64)
+    z, R = int(blade_count), float(tip_radius_mm)
+    x = np.asarray(r_over_R, dtype=np.float64).reshape(-1)
+    secs = cylindrical_sections(mesh, x * R, T[:3, 3], T[:3, 0])
+    psi = blade_offsets(secs, T, z, 0.65 * R)
+    loops = np.full((z, x.size, 2 * int(n_side) - 1, 3), np.nan)
+    params: list[list[BladeSectionParams | None]] = []
+    for i, (s, ps) in enumerate(zip(secs, psi, strict=True)):  # per radius
+        row: list[BladeSectionParams | None] = []
+        for k, pieces in enumerate(split_by_blade(s, T, z, float(ps))):  # per blade
+            th = 2 * np.pi * k / z
+            if not pieces:
+                row.append(None)
+                continue
+            ux = [unroll(p, T, s.value_mm, th) for p in pieces]
+            try:
+                bp = blade_parameters(ux, s.value_mm, R)
+            except FittingError:
+                row.append(None)
+                continue
+            loops[k, i] = section_loop_3d(ux, bp, T, th, n_side)
+            row.append(bp)
+        params.append(row)
+    return loops, params

@@ -8,6 +8,7 @@ import pytest
 
 from recon_core.errors import FittingError, ParameterError
 from recon_core.sections import (
+    blade_loops,
     blade_parameters,
     blade_table,
     cylindrical_section,
@@ -176,3 +177,16 @@ def test_bad_sections_are_refused():
         blade_parameters(line, 50.0)
     with pytest.raises(ParameterError):
         blade_table(Mesh(np.zeros((3, 3)), np.array([[0, 1, 2]])), np.eye(4), 1, 100.0, [0.5])
+
+
+def test_blade_loops_of_every_blade(vp1304, vp_mesh):
+    loops, params = blade_loops(vp_mesh, np.eye(4), 5, vp1304.radius_mm, [0.5, 0.7, 0.9], n_side=40)
+    assert loops.shape == (5, 3, 79, 3) and np.isfinite(loops).all()
+    assert all(p is not None for row in params for p in row)
+    # blade k is blade 0 turned by 2 pi k / 5 about x
+    for k in range(1, 5):
+        a = 2 * np.pi * k / 5
+        Rk = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+        np.testing.assert_allclose(loops[k], loops[0] @ Rk.T, atol=1e-6)
+    fits = fit_blade_section_curves(list(loops[2]), tol_mm=0.05)
+    assert all(f.converged for f in fits)

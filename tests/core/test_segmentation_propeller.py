@@ -125,3 +125,17 @@ def test_bad_clouds_are_refused():
     cyl = np.stack([x, 40 * np.cos(th), 40 * np.sin(th)], 1)
     with pytest.raises(FittingError):
         segment_propeller(cyl)
+
+
+def test_a_mirrored_propeller_is_left_handed(default4):
+    """The mirror image (y → −y) of a right-handed propeller is left-handed. Blade k at θ
+    goes to π − θ, so the new blade 0 (nearest +y) is the old blade 2 and new blade j
+    is old blade (2 − j) mod 4."""
+    design, P, N, inl, gt = default4
+    M = np.diag([1.0, -1.0, 1.0])
+    seg = segment_propeller(P @ M, N @ M)
+    assert not seg.right_handed and seg.blade_count == 4
+    gt_m = np.where(gt >= 0, (2 - gt) % 4, gt)
+    for k in range(4):
+        mine = inl & (gt_m == k)
+        assert np.mean(seg.labels[mine] == k) >= 0.99
