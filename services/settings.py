@@ -97,8 +97,9 @@ class Settings(BaseSettings):
     webhook_timeout_s: float = 10.0
     webhook_max_attempts: int = 8
     webhook_backoff_s: float = Field(2.0, description="first retry delay; doubles each time")
-    webhook_allow_private: bool = Field(True, description="allow callback URLs on loopback / "
-                                        "private addresses")
+    webhook_allow_private: bool | None = Field(None, description="allow callback URLs on "
+                                               "loopback / private addresses (SSRF guard); "
+                                               "default: yes embedded, no production")
 
     run_migrations: bool = Field(True, description="apply Alembic migrations at start")
     reconcile_in_api: bool = Field(False, description="also run the reconciler in the API")
@@ -120,6 +121,8 @@ class Settings(BaseSettings):
                 raise ValueError("production profile needs HULLSCAN_SECRET_KEY (the "
                                  "development secret is refused)")
             self.storage = self.storage or "s3"
+        if self.webhook_allow_private is None:
+            self.webhook_allow_private = self.profile == "embedded"
         if self.requeue_after_s is None:
             self.requeue_after_s = 120.0 if self.profile == "embedded" else 900.0
         if self.storage == "local":

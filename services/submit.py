@@ -139,7 +139,7 @@ def check_callback(settings: Settings, url: str | None) -> str | None:
     if url is None or url == "":
         return None
     try:
-        return validate_callback_url(url, settings.webhook_allow_private)
+        return validate_callback_url(url, bool(settings.webhook_allow_private))
     except ValueError as e:
         raise Invalid(f"callback_url: {e}", code="invalid_callback_url") from e
 

@@ -97,11 +97,16 @@ def deliver(settings: Settings, delivery_id: str) -> float | None:
                "X-Hullscan-Signature": sign(secret or "", ts, body)}
     entry: dict[str, Any] = {"attempt": attempt, "at": utcnow().isoformat()}
     t0 = time.perf_counter()
-    try:
+    refused = False
+    try:  # again at delivery time: the name may resolve elsewhere by now
+        validate_callback_url(target, bool(settings.webhook_allow_private))
         r = httpx.post(target, content=body, headers=headers,
                        timeout=settings.webhook_timeout_s, follow_redirects=False)
         entry["status_code"] = r.status_code
         ok = 200 <= r.status_code < 300
+    except ValueError as e:
+        entry["error"] = f"refused: {e}"[:500]
+        ok, refused = False, True
     except httpx.HTTPError as e:
         entry["error"] = f"{type(e).__name__}: {e}"[:500]
         ok = False
@@ -117,7 +122,7 @@ def deliver(settings: Settings, delivery_id: str) -> float | None:
             d.status = "delivered"
             d.delivered_at = utcnow()
             return None
-        if attempt >= settings.webhook_max_attempts:
+        if refused or attempt >= settings.webhook_max_attempts:
             d.status = "failed"
             return None
         delay = settings.webhook_backoff_s * 2 ** (attempt - 1)

@@ -126,7 +126,8 @@ def propeller_scans(tmp_path_factory: pytest.TempPathFactory) -> list[Path]:
 
 
 FAST = dict(lease_s=8.0, heartbeat_s=1.0, reconcile_interval_s=1.0, requeue_after_s=120.0,
-            progress_interval_s=0.2, webhook_backoff_s=0.2, webhook_timeout_s=5.0)
+            progress_interval_s=0.2, webhook_backoff_s=0.2, webhook_timeout_s=5.0,
+            webhook_allow_private=True)  # the tests' webhook receivers are on loopback
 
 
 def make_settings(tmp: Path, profile: str = "embedded", *, pg: str | None = None,

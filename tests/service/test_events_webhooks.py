@@ -112,6 +112,21 @@ def test_webhook_gives_up_after_max_attempts(client: Any, key: str, tmp_path: Pa
         assert all("error" in a for a in d.log)
 
 
+def test_delivery_refuses_a_private_target_in_production_mode(client: Any, key: str,
+                                                              tmp_path: Path) -> None:
+    from .conftest import make_settings
+
+    jid = _job_to_failure(client, key, client.app.state.settings, "http://127.0.0.1:9/x")
+    st = make_settings(tmp_path, webhook_allow_private=False)
+    st = st.model_copy(update={"database_url": client.app.state.settings.database_url})
+    with session_scope(str(st.database_url)) as s:
+        did = str(s.scalar(select(WebhookDelivery.id).where(WebhookDelivery.job_id == jid)))
+    assert deliver(st, did) is None  # refused, not retried
+    with session_scope(str(st.database_url)) as s:
+        d = s.get(WebhookDelivery, did)
+        assert d is not None and d.status == "failed" and "refused" in d.log[0]["error"]
+
+
 def test_signature_and_url_rules() -> None:
     body = b'{"a":1}'
     sig = sign("k", 1000, body)

@@ -17,6 +17,7 @@ def test_embedded_defaults_derive_from_data_dir(tmp_path: Path) -> None:
     assert s.broker_url == f"sqla+sqlite:///{tmp_path.resolve() / 'broker.db'}"
     assert s.storage == "local" and s.storage_root == (tmp_path / "storage").resolve()
     assert s.events_url is None and not s.broker_is_redis
+    assert s.webhook_allow_private is True and s.requeue_after_s == 120.0
 
 
 def test_environment_prefix_and_env_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -42,3 +43,4 @@ def test_production_needs_urls_and_refuses_sqlite_and_dev_secret(tmp_path: Path)
     s = Settings(**base, database_url="postgresql://h/db",  # type: ignore[arg-type]
                  broker_url="redis://r:6379/3", secret_key="s3cret")
     assert s.storage == "s3" and s.broker_is_redis and s.events_url == "redis://r:6379/3"
+    assert s.webhook_allow_private is False and s.requeue_after_s == 900.0
