@@ -218,3 +218,18 @@ def test_escapes_hostile_text(tmp_path: Path) -> None:
     page = parse(html)
     assert "script" not in page.tags and "img" not in page.tags
     assert [v for _, k, v in page.refs if k == "href"] == ["ok.step"]
+
+
+def test_pdf_report(job_dir: tuple[dict[str, Any], Path, np.ndarray], tmp_path: Path) -> None:
+    from recon_core.pipeline.report_pdf import write_report_pdf
+
+    report, d, _ = job_dir
+    out = write_report_pdf(report, d, tmp_path / "report.pdf")
+    data = out.read_bytes()
+    assert data.startswith(b"%PDF-") and data.rstrip().endswith(b"%%EOF")
+    pages = len(re.findall(rb"/Type\s*/Page\b(?!s)", data))
+    assert pages == 1 + 3  # the summary, then deviation.png, the histogram, sections/r0.7.png
+    assert not list(tmp_path.glob(".report.pdf.part"))
+    # a report without data still gives a one-page PDF
+    empty = write_report_pdf({}, tmp_path / "none", tmp_path / "empty.pdf")
+    assert len(re.findall(rb"/Type\s*/Page\b(?!s)", empty.read_bytes())) == 1
