@@ -297,9 +297,9 @@ def _propeller(report: Mapping[str, Any]) -> str:
     out = ["<h2>Propeller</h2>", _table(("", ""), [f for f in facts if f[1] is not None])]
     secs = _first(p, "sections", "blade", "blade_parameters")
     if isinstance(secs, list) and secs:
-        cols = (("r/R", "r_over_R"), ("chord mm", "chord_mm"), ("pitch mm", "pitch_mm"),
-                ("P/D", "pitch_over_D"), ("rake mm", "rake_mm"), ("skew °", "skew_deg"),
-                ("thickness mm", "max_thickness_mm"), ("camber mm", "max_camber_mm"))
+        cols: tuple[tuple[str, str], ...] = (("r/R", "r_over_R"), ("chord mm", "chord_mm"), ("pitch mm", "pitch_mm"),
+            ("P/D", "pitch_over_D"), ("rake mm", "rake_mm"), ("skew °", "skew_deg"),
+            ("thickness mm", "max_thickness_mm"), ("camber mm", "max_camber_mm"))
         cols = tuple(c for c in cols if any(isinstance(s, Mapping) and c[1] in s for s in secs))
         out.append(_table([c[0] for c in cols], [[s.get(c[1]) for c in cols] for s in secs
                                                  if isinstance(s, Mapping)], left=0))
@@ -338,8 +338,8 @@ def _pictures(report: Mapping[str, Any], artifact_dir: Path) -> str:
         uri = "data:image/png;base64," + base64.b64encode(data).decode()
         out.append(f'<figure><img src="{uri}" alt="{_e(n)}"><figcaption>{_e(n)}</figcaption>'
                    "</figure>")
-    st = deviation_stats(report)
-    hist = (st or {}).get("histogram") or {}
+    st = deviation_stats(report) or {}
+    hist = st.get("histogram") or {}
     if "deviation_histogram.png" not in names and hist.get("counts"):
         out.append(f"<figure>{histogram_svg(hist['edges_mm'], hist['counts'], st.get('tolerance_mm'))}"
                    "<figcaption>deviation histogram</figcaption></figure>")
@@ -350,7 +350,7 @@ def _artifacts(report: Mapping[str, Any], artifact_dir: Path) -> str:
     listed = report.get("artifacts")
     names: list[str] = []
     if isinstance(listed, list):
-        names = [a.get("name") if isinstance(a, Mapping) else str(a) for a in listed]
+        names = [str(a.get("name") or "") if isinstance(a, Mapping) else str(a) for a in listed]
     if artifact_dir.is_dir():
         names += [p.name for p in sorted(artifact_dir.iterdir()) if p.is_file() and
                   not p.name.startswith(".") and p.name not in ("inputs.json", "report.html")]
