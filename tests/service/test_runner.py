@@ -122,3 +122,67 @@ def test_runner_matches_a_direct_run(backend: str, tmp_path: Path, request: Any,
     compare_ingest(root, direct)
     for stage in implemented_stages():
         assert (root / f"work/{stage}/DONE.json").exists()
+
+
+def _one_job(client: Any, key: str) -> tuple[str, int]:
+    jid = client.post("/v1/jobs", headers=auth(key), data={"params": '{"until": "ingest"}'},
+                      files=[("files", ("a.ply", b"ply\nformat ascii 1.0\nelement vertex 1\n"
+                                        b"property float x\nproperty float y\n"
+                                        b"property float z\nend_header\n1 2 3\n"))]).json()["id"]
+    with session_scope(str(client.app.state.settings.database_url)) as s:
+        sid = s.scalar(select(Step.id).where(Step.job_id == jid))
+    return jid, int(sid)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("exc, outcome", [
+    ("transient", "retry"), ("recon", "failed:registration_failed"),
+    ("bug", "failed:internal_error")])
+def test_errors_are_sorted_at_the_edge(client: Any, key: str, settings: Settings,
+                                       monkeypatch: pytest.MonkeyPatch, exc: str,
+                                       outcome: str) -> None:
+    import sqlalchemy.exc
+
+    from recon_core.errors import RegistrationError
+    from worker import runner
+
+    errors = {"transient": sqlalchemy.exc.OperationalError("SELECT 1", {}, ConnectionError()),
+              "recon": RegistrationError("views 0 and 1 do not overlap"),
+              "bug": ZeroDivisionError("division by zero")}
+
+    def boom(*a: Any, **k: Any) -> None:
+        raise errors[exc]
+
+    monkeypatch.setattr(runner.JobWorkspace, "__enter__", boom)
+    jid, sid = _one_job(client, key)
+    if outcome == "retry":
+        with pytest.raises(sqlalchemy.exc.OperationalError):
+            runner.run_step(settings, sid, "w", "stage")
+        with session_scope(str(settings.database_url)) as s:
+            step = s.get(Step, sid)
+            assert step is not None and (step.status, step.attempts) == ("queued", 0)
+        assert client.get(f"/v1/jobs/{jid}", headers=auth(key)).json()["status"] == "running"
+        monkeypatch.undo()
+        assert runner.run_step(settings, sid, "w", "stage") == "planned:1"  # the retry works
+        return
+    assert runner.run_step(settings, sid, "w", "stage") == outcome
+    j = client.get(f"/v1/jobs/{jid}", headers=auth(key)).json()
+    assert j["status"] == "failed" and j["error"]["code"] == outcome.split(":")[1]
+    assert ("do not overlap" if exc == "recon" else "ZeroDivisionError") in j["error"]["message"]
+    assert {s["name"]: s["status"] for s in j["stages"]}["ingest"] == "failed"
+
+
+def test_transient_classification() -> None:
+    import botocore.exceptions as bexc
+    import redis.exceptions as rexc
+
+    from recon_core.errors import MeshingError
+    from worker.runner import is_transient
+
+    assert is_transient(bexc.EndpointConnectionError(endpoint_url="http://x"))
+    assert is_transient(rexc.ConnectionError())
+    assert is_transient(bexc.ClientError({"Error": {"Code": "SlowDown"},
+                                          "ResponseMetadata": {"HTTPStatusCode": 503}}, "Put"))
+    assert not is_transient(bexc.ClientError({"Error": {"Code": "AccessDenied"},
+                                              "ResponseMetadata": {"HTTPStatusCode": 403}}, "Put"))
+    assert not is_transient(MeshingError("too few points"))
+    assert not is_transient(ValueError("x"))
