@@ -12,7 +12,7 @@ The steps (each documented where it is implemented):
    the roots attached by proximity (:mod:`.blades`);
 5. the frame ``T_world_prop``: x along the shaft (its sign from ``axis_hint``, else the
    axis's largest world component is made positive: geometry alone does not tell
-   upstream from downstream; :func:`recon_core.sections.propeller.propeller_sections`
+   upstream from downstream; :func:`recon_core.sections.propeller.blade_table`
    decides it from the leading edges), origin on the axis at the hub's axial middle,
    y towards blade 0's mid-radius centre line; blades numbered by increasing θ (about
    +x, from +y towards +z);
