@@ -42,6 +42,12 @@ def _loop_normal(points: np.ndarray) -> np.ndarray:
     return np.cross(points, np.roll(points, -1, axis=0)).sum(axis=0)
 
 
+def _is_loop(points: np.ndarray) -> bool:
+    """An open polyline whose ends meet (within 1e-6 of its extent)."""
+    extent = float(np.ptp(points, axis=0).max())
+    return bool(np.linalg.norm(points[-1] - points[0]) <= 1e-6 * max(extent, 1e-12))
+
+
 def skin_v_params(section_ctrl: np.ndarray) -> np.ndarray:
     """(K,) v-parameters from (K, n_u, d) section control points: the chord-length
     parameters of each control column, averaged over the columns (§10.3)."""
@@ -60,7 +66,7 @@ def skin_sections(
     n_ctrl_u: int | None = None, max_ctrl_u: int = 60, n_ctrl_v: int | None = None,
     fixed_ends: bool = False, tol_measure: str = "max", param_correction: int = 2,
     newton_steps: int = 2, projection_steps: int = 3, max_iterations: int = 30,
-    closed: bool = False,
+    closed: bool = False, params: list[np.ndarray] | None = None,
 ) -> SurfaceFit:
     """A B-spline surface through ordered sections (K of (N_k, 3) mm), u along them.
 
@@ -79,6 +85,10 @@ def skin_sections(
             fits with common breakpoints, each clamped at its seam (its first point),
             so the surface is closed in ``u`` and C^(p-1) across the seam; the seams
             should lie on one edge (e.g. the trailing edge) and the loops turn alike.
+        params: per section, the points' initial parameters along it (default
+            centripetal); sections resampled on one common layout (blade loops) do
+            best with one common parameter vector, so that no knot span of the common
+            knot vector is empty in any section.
 
     Returns:
         :class:`SurfaceFit`; ``u, v`` of the points in section order (concatenated),
@@ -89,7 +99,9 @@ def skin_sections(
     if K < 2:
         raise FittingError(f"skinning needs at least 2 sections, got {K}")
     secs = [check_points(s, (3,), 2) for s in sections]
-    dirs = [_loop_normal(s) if closed else s[-1] - s[0] for s in secs]
+    # a loop given as an open curve with its seam point repeated (a blade profile,
+    # TE first and last) has no end-to-end direction: compare how the loops turn
+    dirs = [_loop_normal(s) if closed or _is_loop(s) else s[-1] - s[0] for s in secs]
     for k in range(1, K):
         if float(dirs[k] @ dirs[0]) < 0.0:
             what = "turns" if closed else "runs"
@@ -100,7 +112,7 @@ def skin_sections(
     fits = fit_curves_common(
         secs, degree=degree_u, tol_mm=tol_mm, n_ctrl=n_ctrl_u, max_ctrl=max_ctrl_u,
         fixed_ends=fixed_ends, param_correction=param_correction, newton_steps=newton_steps,
-        max_iterations=max_iterations, tol_measure=tol_measure, closed=closed,
+        max_iterations=max_iterations, tol_measure=tol_measure, closed=closed, params=params,
     )
     ctrl = np.stack([f.arrays.ctrl for f in fits])  # (K, n_u, 3)
     knots_u = fits[0].arrays.knots
