@@ -125,6 +125,17 @@ def propeller_scans(tmp_path_factory: pytest.TempPathFactory) -> list[Path]:
     return simulate_sample("propeller", out, n_views=5, points_per_view=10_000, seed=0)
 
 
+@pytest.fixture(scope="session")
+def big_xyz() -> bytes:
+    """Two million points as text (x y z per line): reading it takes seconds, long
+    enough to kill, cancel or time out a worker in the middle of it."""
+    import numpy as np
+
+    rng = np.random.default_rng(42)
+    p = rng.normal(scale=200.0, size=(2_000_000, 3))
+    return "\n".join(f"{a:.4f} {b:.4f} {c:.4f}" for a, b, c in p).encode() + b"\n"
+
+
 FAST = dict(lease_s=8.0, heartbeat_s=1.0, reconcile_interval_s=1.0, requeue_after_s=120.0,
             progress_interval_s=0.2, webhook_backoff_s=0.2, webhook_timeout_s=5.0,
             webhook_allow_private=True)  # the tests' webhook receivers are on loopback

@@ -164,15 +164,12 @@ def test_end_to_end(profile: str, tmp_path: Path, request: Any,
         assert [h["status"] for h in hooks] == ["delivered"]
 
 
-def test_cancel_mid_stage_then_restart(tmp_path: Path) -> None:
+def test_cancel_mid_stage_then_restart(tmp_path: Path, big_xyz: bytes) -> None:
     """Cancel while a unit runs: the worker stops without committing it; a restart
     with new parameters runs the job again (run 2) from its inputs, no re-upload."""
-    from .test_robustness import xyz_bytes
-
     with Stack(tmp_path, "embedded", concurrency=1) as st:
         c, key = st.client, st.key
-        data = xyz_bytes(2_000_000, seed=9)
-        up = upload(c, key, data, "big.xyz", chunk=16 << 20)
+        up = upload(c, key, big_xyz, "big.xyz", chunk=16 << 20)
         jid = c.post("/v1/jobs", headers=auth(key), json={
             "inputs": [{"upload_id": up["id"]}], "params": {"until": "ingest"}}).json()["id"]
         url = str(st.settings.database_url)
@@ -205,3 +202,16 @@ def test_cancel_mid_stage_then_restart(tmp_path: Path) -> None:
         assert j["params"]["ingest"]["max_points_per_view"] == 3_000_000
         assert json.loads((root / "work/ingest/views.json").read_text())[0]["n_points"] == \
             2_000_000
+
+
+def test_soft_time_limit_fails_the_job(tmp_path: Path, big_xyz: bytes) -> None:
+    """A unit over the soft time limit fails its job with code time_limit (not retried)."""
+    with Stack(tmp_path, "embedded", concurrency=1, task_soft_time_limit_s=0.3,
+               task_time_limit_s=20.0) as st:
+        c, key = st.client, st.key
+        up = upload(c, key, big_xyz, "big.xyz", chunk=16 << 20)
+        jid = c.post("/v1/jobs", headers=auth(key), json={
+            "inputs": [{"upload_id": up["id"]}], "params": {"until": "ingest"}}).json()["id"]
+        j = wait_job(c, key, jid, timeout=180)
+        assert j["status"] == "failed", (j, st.logs_tail())
+        assert j["error"]["code"] == "time_limit" and "ingest" in j["error"]["message"]

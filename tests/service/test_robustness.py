@@ -63,11 +63,11 @@ def _wait(cond: Any, timeout: float, what: str, st: Stack | None = None) -> Any:
     raise AssertionError(f"timed out waiting for {what}\n{st.logs_tail() if st else ''}")
 
 
-def test_worker_sigkill_mid_stage(tmp_path: Path, request: Any) -> None:
+def test_worker_sigkill_mid_stage(tmp_path: Path, request: Any, big_xyz: bytes) -> None:
     until = implemented_stages()[-1]
     with Stack(tmp_path, "production", **_prod(request)) as st:
         c, key = st.client, st.key
-        files = [xyz_bytes(2_000_000, seed=k) for k in range(2)]
+        files = [big_xyz, big_xyz + b"0 0 0\n"]
         ups = [upload(c, key, d, f"station{k}.xyz", chunk=8 << 20) for k, d in enumerate(files)]
         st.wait_workers_ready()
         jid = c.post("/v1/jobs", headers=auth(key), json={
@@ -101,7 +101,7 @@ def test_worker_sigkill_mid_stage(tmp_path: Path, request: Any) -> None:
         leftovers = [p for p in root.rglob("*") if p.name.startswith(".") or ".part" in p.name]
         assert leftovers == []
         views = (root / "work/ingest/views.json").read_text()
-        assert '"n_points": 2000000' in views
+        assert '"n_points": 2000000' in views and '"n_points": 2000001' in views
 
 
 def _redis_restart() -> None:
