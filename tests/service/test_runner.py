@@ -186,3 +186,45 @@ def test_transient_classification() -> None:
                                               "ResponseMetadata": {"HTTPStatusCode": 403}}, "Put"))
     assert not is_transient(MeshingError("too few points"))
     assert not is_transient(ValueError("x"))
+
+
+@pytest.mark.parametrize("backend", ["local", "s3"])
+def test_restart_resets_the_stage_in_storage(backend: str, tmp_path: Path, request: Any,
+                                             propeller_scans: list[Path]) -> None:
+    """A restart from a stage forgets its state everywhere (the S3 cache propagates the
+    deletions) and the stage runs again with the new parameters."""
+    from fastapi.testclient import TestClient
+
+    from api.main import create_app
+    from services.keys import create_key
+
+    if backend == "s3":
+        st = make_settings(tmp_path, storage="s3", s3_endpoint_url=request.getfixturevalue(
+            "s3_endpoint"), s3_bucket=f"restart-{tmp_path.name[-8:].lower()}",
+            s3_access_key_id="t", s3_secret_access_key="t")
+    else:
+        st = make_settings(tmp_path)
+    storage = get_storage(st)
+    with TestClient(create_app(st)) as c:
+        key = create_key("acme", settings=st)
+        files = [("files", (f.name, f.read_bytes())) for f in propeller_scans[:2]]
+        jid = c.post("/v1/jobs", headers=auth(key), files=files,
+                     data={"params": '{"until": "ingest"}'}).json()["id"]
+        drain(st)
+        before = {o.key: o.etag for o in storage.list(f"jobs/{jid}")}
+        assert f"jobs/{jid}/work/ingest/DONE.json" in before
+        storage.put_bytes(f"jobs/{jid}/work/ingest/stale.json", b"{}")  # not the stage's
+        r = c.post(f"/v1/jobs/{jid}/restart", headers=auth(key), json={
+            "from_stage": "ingest", "params": {"until": "ingest",
+                                               "ingest": {"max_points_per_view": 20_000}}})
+        assert r.status_code == 202, r.text
+        ran = drain(st)
+        j = c.get(f"/v1/jobs/{jid}", headers=auth(key)).json()
+    assert (j["status"], j["run"]) == ("succeeded", 2)
+    assert ran.count(("ingest", "unit")) == 2
+    after = {o.key: o.etag for o in storage.list(f"jobs/{jid}")}
+    assert f"jobs/{jid}/work/ingest/stale.json" not in after  # the reset removed it
+    assert set(after) == set(before)
+    changed = [k for k in after if "/work/ingest/" in k and after[k] != before[k]]
+    assert changed  # rewritten by run 2
+    assert not [k for k in after if k.rsplit("/", 1)[1].startswith(".")]
