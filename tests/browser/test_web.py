@@ -251,3 +251,55 @@ def test_upload_through_the_page(page: Any, svc: EmbeddedService, tmp_path: Path
 
     assert check_step_opens(out.read_bytes(), tmp_path) > 0
     assert page.errors == []
+
+
+def test_upload_resumes_after_reload(page: Any, api_only: Any, tmp_path: Path) -> None:
+    """A page closed in the middle of an upload: choosing the same file again continues
+    from the bytes the service has, with the same upload id."""
+    n = 850_000  # 20.4 MB of binary PLY: three chunks of 8 MiB
+    pts = np.random.default_rng(9).normal(scale=500.0, size=(n, 3))
+    f = tmp_path / "big_station.ply"
+    f.write_bytes((f"ply\nformat binary_little_endian 1.0\nelement vertex {n}\n"
+                   "property double x\nproperty double y\nproperty double z\nend_header\n"
+                   ).encode() + pts.astype("<f8").tobytes())
+    size = f.stat().st_size
+    puts: list[str] = []
+    blocked: list[str] = []
+
+    def on_put(route: Any) -> None:
+        if route.request.method == "PUT" and puts:
+            blocked.append(route.request.headers.get("content-range", ""))
+            route.abort("connectionreset")  # the connection goes: the page is closing
+            return
+        if route.request.method == "PUT":
+            puts.append(route.request.headers["content-range"])
+        route.continue_()
+
+    sign_in(page, api_only.url, api_only.key)
+    page.route("**/v1/uploads/*", on_put)
+    page.set_input_files("#picker", str(f))
+    t0 = 0
+    while not blocked and t0 < 600:
+        page.wait_for_timeout(100)
+        t0 += 1
+    assert puts == [f"bytes 0-{(8 << 20) - 1}/{size}"] and blocked
+    page.unroute("**/v1/uploads/*")
+    page.reload()
+    page.wait_for_selector("#drop")
+    after: list[str] = []
+    page.on("request", lambda r: after.append(r.headers.get("content-range", ""))
+            if r.method == "PUT" else None)
+    page.set_input_files("#picker", str(f))
+    page.wait_for_selector("#files li[data-state=uploaded]", timeout=TIMEOUT_MS)
+    assert after[0] == f"bytes {8 << 20}-{(16 << 20) - 1}/{size}", after
+    assert len(after) == 2
+    ids = page.evaluate("Object.keys(localStorage).filter(k => k.startsWith('hullscan-upload:'))"
+                        ".map(k => localStorage.getItem(k))")
+    assert len(ids) == 1
+    with Client(api_only.url, api_only.key, resume_store=ResumeStore(tmp_path / "r.json")) as c:
+        up = c.get_upload(ids[0])
+    import hashlib
+
+    assert up.status == "complete" and up.received == size
+    assert up.sha256 == hashlib.sha256(f.read_bytes()).hexdigest()
+    assert page.errors == []

@@ -103,6 +103,22 @@ def test_submit_status_wait_download(svc: EmbeddedService, scans: list[Path], tm
     assert r.exit_code == 2 and "no such file" in r.output
 
 
+def test_submit_wait_out(svc: EmbeddedService, scans: list[Path], tmp_path: Path,
+                         cli_env: dict[str, str]) -> None:
+    env = {"HULLSCAN_URL": svc.url, "HULLSCAN_API_KEY": svc.key}
+    out = tmp_path / "results"
+    r = runner.invoke(app, ["submit", *map(str, scans[:2]), "--until", implemented_stages()[-1],
+                            "--wait", "--out", str(out)], env=env)
+    assert r.exit_code == 0, r.output
+    job_id = r.stdout.splitlines()[0].strip()
+    assert f"job {job_id}  succeeded" in r.stdout
+    from hullscan.client import Client, ResumeStore
+
+    with Client(svc.url, svc.key, resume_store=ResumeStore(tmp_path / "r.json")) as c:
+        names = sorted(a.name for a in c.job(job_id).artifacts)
+    assert sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file()) == names
+
+
 def test_submit_wait_fails_with_exit_1(svc: EmbeddedService, tmp_path: Path,
                                        cli_env: dict[str, str]) -> None:
     """A job that fails (one scan of one point: nothing to register) exits 1 and says why."""
@@ -132,6 +148,62 @@ def test_demo(tmp_path: Path) -> None:
         for name in ("surface.step", "surface.igs", "report.html"):
             assert name in out
             assert str(tmp_path / "demo" / "storage" / "jobs") in out
+
+
+def test_worker_command_runs_jobs(tmp_path: Path, scans: list[Path]) -> None:
+    """``hullscan worker`` beside an API started on its own (the production layout)."""
+    import contextlib
+    import signal
+    import time
+
+    import httpx
+
+    from hullscan.client import Client, ResumeStore
+    from services.db import migrate
+    from services.keys import create_key
+    from services.settings import Settings
+
+    from .embedded import free_port
+
+    data = tmp_path / "svc"
+    env = service_env(data)
+    settings = Settings(_env_file=None, data_dir=data)  # type: ignore[call-arg]
+    migrate(str(settings.database_url))
+    port = free_port()
+    logs = [open(tmp_path / n, "wb") for n in ("api.log", "worker.log")]  # noqa: SIM115
+    procs = [subprocess.Popen([sys.executable, "-m", "api", "--port", str(port)], env=env,
+                              cwd=str(REPO), stdout=logs[0], stderr=subprocess.STDOUT,
+                              start_new_session=True),
+             subprocess.Popen([sys.executable, "-m", "hullscan.cli", "worker", "--concurrency",
+                               "1"], env=env, cwd=str(REPO), stdout=logs[1],
+                              stderr=subprocess.STDOUT, start_new_session=True)]
+    try:
+        url = f"http://127.0.0.1:{port}"
+        t0 = time.monotonic()
+        while True:
+            with contextlib.suppress(httpx.HTTPError):
+                if httpx.get(url + "/healthz", timeout=2).status_code == 200:
+                    break
+            assert time.monotonic() - t0 < 60 and procs[0].poll() is None, \
+                (tmp_path / "api.log").read_text()
+            time.sleep(0.2)
+        key = create_key("acme", settings=settings)
+        with Client(url, key, resume_store=ResumeStore(tmp_path / "r.json")) as c:
+            job = c.submit(scans[:2], {"until": implemented_stages()[-1]})
+            job = c.wait(job.id, timeout=300)
+        assert job.status == "succeeded", (tmp_path / "worker.log").read_text()[-3000:]
+        assert procs[1].poll() is None  # the worker keeps serving
+    finally:
+        for p in procs:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(p.pid, signal.SIGTERM)
+        for p in procs:
+            try:
+                p.wait(30)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+        for f in logs:
+            f.close()
 
 
 # ----------------------------------------------------------------------- hullscan run vs a job
