@@ -10,7 +10,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from services.errors import ServiceError
+from services.errors import ServiceError, is_transient
 
 from .schemas import ErrorPublic
 
@@ -58,5 +58,9 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(Exception)
     async def _internal(_: Request, e: Exception) -> JSONResponse:
+        if is_transient(e):  # the database or the storage did not answer: try again
+            log.warning("dependency unavailable: %s: %s", type(e).__name__, e)
+            return error_response(503, "unavailable", "a backing service did not answer; "
+                                  "retry shortly", {"Retry-After": "5"})
         log.exception("unhandled error")
         return error_response(500, "internal_error", f"internal error: {type(e).__name__}")

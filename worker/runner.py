@@ -20,6 +20,7 @@ from celery.exceptions import SoftTimeLimitExceeded
 
 from services import steps as tx
 from services.db import session_scope
+from services.errors import is_transient
 from services.events import publish
 from services.media import list_artifact_files, media_type
 from services.queue import WEBHOOK_TASK, send, send_steps
@@ -31,36 +32,6 @@ from services.webhooks import pending_for_job
 from .sync import JobWorkspace
 
 log = logging.getLogger("hullscan.worker")
-
-
-def is_transient(e: BaseException) -> bool:
-    """Errors worth retrying: the database, the broker or the storage did not answer."""
-    import sqlalchemy.exc as sa_exc
-
-    transient: list[type[BaseException]] = [
-        sa_exc.OperationalError, sa_exc.DisconnectionError, sa_exc.TimeoutError,
-        ConnectionError, TimeoutError]
-    try:
-        import botocore.exceptions as bexc
-
-        transient += [bexc.EndpointConnectionError, bexc.ConnectionClosedError,
-                      bexc.ReadTimeoutError, bexc.ConnectTimeoutError]
-        if isinstance(e, bexc.ClientError):
-            code = str(e.response.get("Error", {}).get("Code", ""))
-            status = int(e.response.get("ResponseMetadata", {}).get("HTTPStatusCode", 0))
-            return status >= 500 or code in ("SlowDown", "RequestTimeout", "InternalError")
-    except ImportError:
-        pass
-    try:
-        import redis.exceptions as rexc
-
-        transient += [rexc.ConnectionError, rexc.TimeoutError]
-    except ImportError:
-        pass
-    import kombu.exceptions
-
-    transient.append(kombu.exceptions.OperationalError)
-    return isinstance(e, tuple(transient))
 
 
 class Stopped(Exception):

@@ -11,12 +11,13 @@ import logging
 from typing import Any
 
 from services import steps as tx
+from services.errors import is_transient
 from services.jobs import STAGES
 from services.queue import UNIT_TASK, WEBHOOK_TASK, stage_task
 from services.webhooks import deliver
 
 from .app import app, settings
-from .runner import is_transient, run_step, worker_name
+from .runner import run_step, worker_name
 
 log = logging.getLogger("hullscan.worker")
 

@@ -297,3 +297,28 @@ def test_tenant_isolation_on_every_route(client: Any, key: str, other_key: str,
     assert r.status_code == 404
     with session_scope(str(settings.database_url)) as s:
         assert s.scalar(select(func.count()).select_from(Job)) == 1
+
+
+def test_database_down_is_503_not_500(tmp_path: Path) -> None:
+    from fastapi.testclient import TestClient
+
+    from api.main import create_app
+    from services.keys import create_key
+
+    from .conftest import make_settings
+
+    st = make_settings(tmp_path)
+    with TestClient(create_app(st), raise_server_exceptions=False) as c:
+        key = create_key("acme", settings=st)
+        assert c.get("/v1/jobs", headers=auth(key)).status_code == 200
+        (tmp_path / "hullscan.db").unlink()  # the database goes away under the API
+        (tmp_path / "hullscan.db").mkdir()   # ... and cannot be re-created
+        from services.db import _engines
+
+        _engines.pop(str(st.database_url)).dispose()
+        from api.deps import KEYS
+
+        KEYS._d.clear()
+        r = c.get("/v1/jobs", headers=auth(key))
+    assert r.status_code == 503 and r.json()["code"] == "unavailable"
+    assert r.headers["retry-after"] == "5"

@@ -176,7 +176,7 @@ def test_transient_classification() -> None:
     import redis.exceptions as rexc
 
     from recon_core.errors import MeshingError
-    from worker.runner import is_transient
+    from services.errors import is_transient
 
     assert is_transient(bexc.EndpointConnectionError(endpoint_url="http://x"))
     assert is_transient(rexc.ConnectionError())
