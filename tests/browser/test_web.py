@@ -214,6 +214,7 @@ def test_job_page_results(page: Any, svc: EmbeddedService, results: dict[str, by
     assert page.errors == []
 
 
+@pytest.mark.slow
 def test_upload_through_the_page(page: Any, svc: EmbeddedService, tmp_path: Path) -> None:
     """Drop simulated scans on the page, start the job, watch it finish live; with the
     whole pipeline: the deviation picture, the 3-D view and the STEP download."""

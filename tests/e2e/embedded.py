@@ -118,3 +118,12 @@ def implemented_stages() -> list[str]:
             break
         out.append(s)
     return out
+
+
+def fast_until(last: str = "mesh") -> str:
+    """The last implemented stage, but not beyond ``last``: tests of the client and the
+    commands need a few real stages, not the whole (slow) pipeline."""
+    from recon_core.pipeline import STAGES
+
+    done = implemented_stages()
+    return [s for s in done if STAGES.index(s) <= STAGES.index(last)][-1]

@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 from hullscan.cli import app
 from services.media import list_artifact_files
 
-from .embedded import REPO, EmbeddedService, implemented_stages, service_env
+from .embedded import REPO, EmbeddedService, fast_until, implemented_stages, service_env
 
 runner = CliRunner()
 
@@ -73,7 +73,7 @@ def test_keys_create_list_revoke(tmp_path: Path, cli_env: dict[str, str]) -> Non
 
 def test_submit_status_wait_download(svc: EmbeddedService, scans: list[Path], tmp_path: Path,
                                      cli_env: dict[str, str]) -> None:
-    stage = implemented_stages()[-1]
+    stage = fast_until()
     env = {"HULLSCAN_URL": svc.url, "HULLSCAN_API_KEY": svc.key}
     r = runner.invoke(app, ["submit", *map(str, scans), "--kind", "propeller", "--until", stage],
                       env=env)
@@ -107,7 +107,7 @@ def test_submit_wait_out(svc: EmbeddedService, scans: list[Path], tmp_path: Path
                          cli_env: dict[str, str]) -> None:
     env = {"HULLSCAN_URL": svc.url, "HULLSCAN_API_KEY": svc.key}
     out = tmp_path / "results"
-    r = runner.invoke(app, ["submit", *map(str, scans[:2]), "--until", implemented_stages()[-1],
+    r = runner.invoke(app, ["submit", *map(str, scans[:2]), "--until", fast_until(),
                             "--wait", "--out", str(out)], env=env)
     assert r.exit_code == 0, r.output
     job_id = r.stdout.splitlines()[0].strip()
@@ -131,6 +131,7 @@ def test_submit_wait_fails_with_exit_1(svc: EmbeddedService, tmp_path: Path,
     assert "failed" in r.stdout and "error " in r.stdout
 
 
+@pytest.mark.slow
 def test_demo(tmp_path: Path) -> None:
     """``hullscan demo --no-keep``: service up, key, sample job through the client, summary."""
     stage = implemented_stages()[-1]
@@ -189,7 +190,7 @@ def test_worker_command_runs_jobs(tmp_path: Path, scans: list[Path]) -> None:
             time.sleep(0.2)
         key = create_key("acme", settings=settings)
         with Client(url, key, resume_store=ResumeStore(tmp_path / "r.json")) as c:
-            job = c.submit(scans[:2], {"until": implemented_stages()[-1]})
+            job = c.submit(scans[:2], {"until": "ingest"})
             job = c.wait(job.id, timeout=300)
         assert job.status == "succeeded", (tmp_path / "worker.log").read_text()[-3000:]
         assert procs[1].poll() is None  # the worker keeps serving

@@ -22,7 +22,7 @@ from hullscan.client import (
     parse_sse,
 )
 
-from .embedded import EmbeddedService, implemented_stages
+from .embedded import EmbeddedService, fast_until, implemented_stages
 
 
 @pytest.fixture(scope="module")
@@ -144,8 +144,9 @@ def test_upload_rejects_bad_input(svc: EmbeddedService, tmp_path: Path) -> None:
 
 
 def test_submit_wait_idempotent(svc: EmbeddedService, scans: list[Path], tmp_path: Path) -> None:
-    stages = implemented_stages()
-    params = {"object": {"kind": "propeller"}, "until": stages[-1]}
+    until = fast_until()
+    stages = implemented_stages()[:implemented_stages().index(until) + 1]
+    params = {"object": {"kind": "propeller"}, "until": until}
     rec = Recorder(fail={("POST", 11): "after"})  # 5 x (create, complete), then the job
     store = ResumeStore(tmp_path / "s.json")
     with Client(svc.url, svc.key, resume_store=store, transport=rec) as c:
