@@ -69,8 +69,10 @@ def bbox_diagonal(points: np.ndarray) -> float:
 
 
 def _occupied_voxels(points: np.ndarray, voxel: float) -> int:
-    key = np.floor((points - points.min(0)) / voxel).astype(np.int64)
-    return int(np.unique(key, axis=0).shape[0])
+    ijk = np.floor((points - points.min(0)) / voxel).astype(np.int64)
+    dims = ijk.max(axis=0) + 1
+    key = (ijk[:, 0] * dims[1] + ijk[:, 1]) * dims[2] + ijk[:, 2]  # one int64 per voxel
+    return int(np.unique(key).shape[0])
 
 
 def voxel_for_count(points: np.ndarray, n_target: int, min_voxel: float = 0.0) -> float:

@@ -27,6 +27,7 @@ from scipy.spatial import cKDTree
 from ..errors import ParameterError, RegistrationError
 from ..params.registration import RegistrationParams
 from ..types import ProgressFn, View, invert_rigid, report_progress, transform_points
+from .confidence import pair_confidence
 from .features import PreparedView, choose_voxel_sizes, prepare_view
 from .graph import GraphSelection, search_configurations
 from .joint import joint_refine
@@ -185,7 +186,7 @@ def solve_multiview(
             bool(not failed and (jr is None or jr.converged or fit > prm.fail_fitness)),
             fit, rmse, failed, reasons.get(k, ""),
         ))
-    pairs_out = _pair_report(pair_results, jr, T, reasons)
+    pairs_out = _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings)
     timings = {"graph_s": t1 - t0, "refine_s": t3 - t1}
     return MultiViewResult(tuple(views_out), tuple(pairs_out), ref, tuple(warnings), timings,
                            (v0, vf))
@@ -253,15 +254,26 @@ def _adjoint(T: np.ndarray) -> np.ndarray:
     return A
 
 
-def _pair_report(pair_results, jr, T, reasons) -> list[PairRegistration]:
+def _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings) -> list[PairRegistration]:
+    """Per pair: final overlap / residual, and the confidence of the pairs used."""
     out: dict[tuple[int, int], PairRegistration] = {}
     if jr is not None:
         for s in jr.pairs:
             if s.i in reasons or s.j in reasons:
                 continue
+            T_ij = invert_rigid(T[s.i]) @ T[s.j]
+            conf = None
+            try:
+                c = pair_confidence(prepared[s.i].points[-1], prepared[s.i].normals[-1],
+                                    prepared[s.j].points[-1], T_ij, 2.0 * vf)
+                conf = c.to_dict()
+                if c.weak:
+                    warnings.append(f"pair {prepared[s.i].name!r}-{prepared[s.j].name!r}: "
+                                    f"{c.description}")
+            except ParameterError:
+                conf = None  # too few correspondences to judge
             out[(s.i, s.j)] = PairRegistration(
-                s.i, s.j, s.overlap, s.residual_mm, s.overlap, True,
-                invert_rigid(T[s.i]) @ T[s.j])
+                s.i, s.j, s.overlap, s.residual_mm, s.overlap, True, T_ij, conf)
     for pr in pair_results:
         i, j = min(pr.i, pr.j), max(pr.i, pr.j)
         if (i, j) in out:

@@ -198,11 +198,12 @@ def _verify_level(a, b, lvl, hyps, noise, method, kernel, tree_a=None) -> list:
     tree_b = cKDTree(pb)
     max_d = max(2.0 * v, 4.0 * noise)
     scale = max(noise, v / 4.0) if lvl > 0 else None
-    pb_icp = pb if lvl or pb.shape[0] <= 1200 else pb[:: int(np.ceil(pb.shape[0] / 1200))]
+    cap = 800 if lvl == 0 else 3000  # ICP sources: the scores use every point
+    pb_icp = pb if pb.shape[0] <= cap else pb[:: int(np.ceil(pb.shape[0] / cap))]
     scored = []
     for T, origin in hyps:
         T2 = icp_refine(pa, na, pb_icp, None, T, max_d, method, kernel, scale,
-                        20 if lvl else 12, tree_a)
+                        12 if lvl else 8, tree_a)
         fit, ov, rmse, info, qual = evaluate(pa, na, pb, nb, T2, max(1.5 * v, 3.0 * noise),
                                              tree_a, tree_b, max(v / 4.0, 3.0 * noise),
                                              max(noise, v / 8.0))

@@ -43,6 +43,10 @@ def test_bunny_report_is_complete_and_json(bunny):
     assert len(used) >= 9  # at least a spanning set
     for p in used:
         assert 0 <= p.i < p.j < 10 and 0 < p.overlap <= 1 and p.residual_mm < 0.5
+        assert p.confidence is None or len(p.confidence["eigenvalues"]) == 6
+    # the bunny's well-overlapping pairs fix all six motions
+    strong = [p for p in used if p.overlap > 0.4 and p.confidence is not None]
+    assert strong and not any(p.confidence["weak"] for p in strong)
     d = json.loads(json.dumps(result.to_dict()))
     assert len(d["views"]) == 10 and np.asarray(d["views"][3]["T_world_view"]).shape == (4, 4)
     pts, nrm, idx = merge_views(views, result)
