@@ -20,25 +20,38 @@ def validate_report(report: dict[str, Any]) -> None:
         SCHEMA, format_checker=jsonschema.Draft202012Validator.FORMAT_CHECKER).validate(report)
 
 
+def _stats(counts: list[int]) -> dict[str, Any]:
+    return {"count": sum(counts), "min_mm": -1.0, "max_mm": 1.2, "mean_mm": 0.0,
+            "std_mm": 0.3, "rms_mm": 0.3, "percentiles_mm": {"p5": -0.5, "p95": 0.4},
+            "main_range_mm": [-0.5, 0.4], "tolerance_mm": 0.5, "within_tolerance": 0.9,
+            "within_tolerance_count": 8,
+            "histogram": {"edges_mm": [-1.0, 0.0, 1.2], "counts": counts, "below": 0,
+                          "above": 0}}
+
+
 def _example() -> dict[str, Any]:
     eye = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]]
     return {
         "report_version": "1", "job_id": "4b1f0f6a0e2c4a57b1b3c9d1e2f30405", "run": 1,
-        "created": "2026-01-05T10:00:00+00:00", "object_kind": "propeller",
+        "created": "2026-01-05T10:00:00+00:00", "object": {"kind": "propeller"},
         "inputs": [{"name": "st0.ply", "sha256": "a" * 64, "size": 1200, "unit": "mm"}],
         "parameters": {"until": "report"},
         "library_versions": {"hullscan": "0.1.0", "numpy": "2.1.0"},
-        "registration": {"reference": 0, "views": [{"name": "st0", "T_world_view": eye,
-                                                    "converged": True, "fitness": 1.0}],
-                         "pairs": [], "warnings": []},
-        "filtering": {"views": [{"name": "st0", "n_in": 10, "n_out": 9}],
-                      "merged": {"n_in": 9, "n_out": 9}},
+        "registration": {"reference": 0, "views": [
+            {"name": "st0", "T_world_view": eye, "converged": True, "fitness": 1.0,
+             "inlier_rmse_mm": 0.0, "failed": False, "reason": None},
+            {"name": "st1", "T_world_view": eye, "converged": False, "fitness": None,
+             "inlier_rmse_mm": None, "failed": True, "reason": "no overlap"}],
+            "pairs": [{"i": 0, "j": 1, "overlap": None, "residual_mm": None, "fitness": None,
+                       "used": False, "T_i_j": eye}], "warnings": ["st1 did not register"]},
+        "filtering": {"views": [{"name": "st0", "n_in": 10, "n_out": 9, "steps": []}],
+                      "merged": {"n_in": 9, "n_out": 9, "steps": []}},
         "mesh": {"method": "poisson", "n_vertices": 100, "n_triangles": 196},
-        "surfaces": [{"name": "blade_1", "degree_u": 3, "degree_v": 3, "rms_mm": 0.2}],
-        "deviation": {"n_points": 9, "statistics": {"mean_mm": 0.0, "std_mm": 0.3,
-                                                    "min_mm": -1.0, "max_mm": 1.2},
-                      "histogram": {"edges_mm": [-1.0, 0.0, 1.2], "counts": [4, 5]}},
-        "sections": {"r_R": [0.7], "pitch_mm": [250.0]},
+        "surfaces": [{"name": "blade_1", "degree": [3, 3], "n_ctrl": [12, 9], "rms_mm": 0.2}],
+        "deviation": {"method": "bspline", "n_points": 9, "counted": 9, "outside_count": 0,
+                      "unconverged_count": 0, "surface_error_mm": 0.0, "stats": _stats([4, 5]),
+                      "per_patch": {"blade_1": _stats([4, 5])}, "meta": {}},
+        "propeller": {"blades": 4, "sections": [{"r_R": 0.7, "pitch_mm": 250.0}]},
         "timings": {"ingest": 0.1, "report": 0.01},
         "artifacts": [{"name": "surface.step", "size": 10, "sha256": "b" * 64},
                       {"name": "sections/r07.csv", "size": 5}],
@@ -60,7 +73,10 @@ def test_accepts_a_complete_report() -> None:
     (("inputs", 0, "sha256"), "not-a-hash"),
     (("registration", "views", 0, "T_world_view"), [[1, 0, 0], [0, 1, 0], [0, 0, 1]]),
     (("registration", "views", 0, "fitness"), 1.5),
-    (("deviation", "histogram", "counts"), [4, -1]),
+    (("registration", "pairs", 0, "overlap"), -0.2),
+    (("deviation", "stats", "histogram", "counts"), [4, -1]),
+    (("deviation", "stats", "std_mm"), -1.0),
+    (("deviation", "per_patch", "blade_1", "count"), "nine"),
     (("timings", "ingest"), -0.1),
     (("artifacts", 0, "name"), "../../etc/passwd"),
     (("created",), "yesterday"),
@@ -81,6 +97,22 @@ def test_every_required_key_is_required(key: str) -> None:
     del rep[key]
     with pytest.raises(jsonschema.ValidationError):
         validate_report(rep)
+
+
+@pytest.mark.parametrize("n", [0, 5000])
+def test_deviation_stats_of_the_core_validate(n: int) -> None:
+    """The deviation section is what recon_core.deviation produces (count 0: nulls)."""
+    import numpy as np
+
+    from recon_core.deviation.stats import deviation_stats
+
+    d = np.random.default_rng(0).normal(0.0, 0.4, n)
+    stats = json.loads(json.dumps(deviation_stats(d, tolerance_mm=0.5).to_dict()))
+    rep = _example()
+    rep["deviation"]["stats"] = stats
+    rep["deviation"]["per_patch"] = {"hub": stats}
+    validate_report(rep)
+    assert stats["count"] == n and sum(stats["histogram"]["counts"]) <= n
 
 
 @pytest.mark.slow
