@@ -115,14 +115,14 @@ def demo(
     log = root / "demo-service.log"
     env = {**os.environ, **settings_env(settings)}
     env["HULLSCAN_DATA_DIR"] = str(root)
+    migrate(str(settings.database_url))  # before the service starts: one migrator at a time
+    key = create_key(DEMO_TENANT, "hullscan demo", settings=settings)
     with open(log, "ab") as logf:
         proc = subprocess.Popen([sys.executable, "-m", "hullscan.cli", "serve", "--host", host,
                                  "--port", str(port), "--data-dir", str(root)],
                                 env=env, stdout=logf, stderr=subprocess.STDOUT)
     try:
-        migrate(str(settings.database_url))
-        key = create_key(DEMO_TENANT, "hullscan demo", settings=settings)
-        with console.status("simulating 5 scanner stations round a propeller"):
+        with console.status(f"simulating {views} scanner stations round a propeller"):
             scans = [p for p in simulate_sample("propeller", root / "demo-scans", n_views=views,
                                                 points_per_view=points, seed=0)
                      if p.suffix == ".ply"]
