@@ -251,3 +251,32 @@ def test_reconcile_supersedes_steps_of_stopped_jobs_and_purges_deleted(st: Setti
     with session_scope(url) as s:
         assert s.get(Job, jid) is None
     assert get_storage(st).list(f"jobs/{jid}") == []
+
+
+def test_housekeeping_trims_the_sqlite_broker_and_old_caches(st: Settings,
+                                                             tmp_path: Path) -> None:
+    import os
+    import time
+
+    from sqlalchemy import text
+
+    from services.db import get_engine
+    from services.queue import send
+    from worker.sync import prune_cache
+
+    assert send(st, "hullscan.stage.ingest", (123,))
+    eng = get_engine(str(st.broker_url).removeprefix("sqla+"))
+    with eng.begin() as c:  # a delivered message from two hours ago
+        c.execute(text("UPDATE kombu_message SET visible = 0, "
+                       "timestamp = datetime('now', 'localtime', '-2 hours')"))
+    reconcile_once(st)
+    with eng.connect() as c:
+        assert c.execute(text("SELECT count(*) FROM kombu_message")).scalar() == 0
+    old = Path(str(st.worker_cache_dir)) / "host-1" / "job-old"
+    new = Path(str(st.worker_cache_dir)) / "host-1" / "job-new"
+    for d in (old, new):
+        d.mkdir(parents=True)
+        (d / "x.npz").write_bytes(b"x")
+    os.utime(old, (time.time() - 3 * 86400,) * 2)
+    prune_cache(st)
+    assert not old.exists() and new.exists()
