@@ -30,9 +30,11 @@ from .test_runner import compare_ingest, direct_run, implemented_stages
 
 pytestmark = [pytest.mark.service, pytest.mark.slow]
 
-VOLATILE = {"created", "created_at", "job_id", "run_id", "timings", "seconds", "elapsed_s",
-            "duration_s", "path", "paths", "source", "workspace", "library_versions",
-            "versions", "finished", "started"}
+# what differs between two runs of the same job (ids, clocks, file hashes of PDFs and
+# STEP headers that embed dates); the artifact names are compared on their own
+VOLATILE = {"created", "created_at", "job_id", "run_id", "run", "job", "timings", "seconds",
+            "elapsed_s", "duration_s", "path", "paths", "source", "workspace",
+            "library_versions", "versions", "finished", "started", "artifacts"}
 
 
 def _numbers(obj: Any, path: str = "") -> dict[str, Any]:
@@ -129,6 +131,8 @@ def test_end_to_end(profile: str, tmp_path: Path, request: Any,
 
             validate_report(rep)
             ref = json.loads((direct / "report.json").read_text())
+            assert sorted(x["name"] for x in rep["artifacts"]) == \
+                sorted(x["name"] for x in ref["artifacts"])
             a, b = _numbers(rep), _numbers(ref)
             assert a.keys() == b.keys()
             for k in a:
