@@ -136,6 +136,26 @@ def big_xyz() -> bytes:
     return "\n".join(f"{a:.4f} {b:.4f} {c:.4f}" for a, b, c in p).encode() + b"\n"
 
 
+@pytest.fixture(scope="session")
+def direct_reference(tmp_path_factory: pytest.TempPathFactory,
+                     propeller_scans: list[Path]) -> Any:
+    """``ref(params) -> workspace``: recon_core run directly on the propeller scans,
+    once per parameter set in the session (the e2e runs of both profiles share it)."""
+    import json
+
+    from .test_runner import direct_run
+
+    cache: dict[str, Path] = {}
+
+    def ref(params: dict[str, Any]) -> Path:
+        k = json.dumps(params, sort_keys=True)
+        if k not in cache:
+            cache[k] = direct_run(propeller_scans, params, tmp_path_factory.mktemp("direct"))
+        return cache[k]
+
+    return ref
+
+
 FAST = dict(lease_s=8.0, heartbeat_s=1.0, reconcile_interval_s=1.0, requeue_after_s=120.0,
             progress_interval_s=0.2, webhook_backoff_s=0.2, webhook_timeout_s=5.0,
             webhook_allow_private=True)  # the tests' webhook receivers are on loopback

@@ -26,7 +26,7 @@ from services.webhooks import verify
 from .helpers import auth, upload, wait_job
 from .stack import Stack
 from .test_events_webhooks import Receiver
-from .test_runner import compare_ingest, direct_run, implemented_stages
+from .test_runner import compare_ingest, implemented_stages
 
 pytestmark = [pytest.mark.service, pytest.mark.slow]
 
@@ -84,7 +84,7 @@ def _events(client: httpx.Client, key: str, jid: str, out: list[str]) -> None:
 
 @pytest.mark.parametrize("profile", ["embedded", "production"])
 def test_end_to_end(profile: str, tmp_path: Path, request: Any,
-                    propeller_scans: list[Path]) -> None:
+                    propeller_scans: list[Path], direct_reference: Any) -> None:
     kw: dict[str, Any] = {}
     if profile == "production":
         kw = dict(pg=request.getfixturevalue("fresh_pg"), redis=request.getfixturevalue(
@@ -119,7 +119,7 @@ def test_end_to_end(profile: str, tmp_path: Path, request: Any,
             r = c.get(a["url"], headers=auth(key))
             assert r.status_code == 200 and len(r.content) == a["size"], a
             assert r.headers["etag"] == f'"{a["sha256"]}"'
-        direct = direct_run(propeller_scans, params, tmp_path / "direct")
+        direct = direct_reference(params)
         if "export" in stages:
             r = c.get(f"/v1/jobs/{jid}/artifacts/surface.step", headers=auth(key))
             assert r.status_code == 200 and r.headers["content-type"] == "model/step"
