@@ -1,58 +1,21 @@
 """Media types of the artifacts, and which files of a workspace are artifacts.
 
-The pipeline decides which outputs exist; the service lists the files at the top of
-the workspace and in ``sections/`` (never ``inputs/`` or ``work/``, nor temporary
-``.name.part`` files) and serves each with the media type of its extension.
+The rules are the pipeline's (:mod:`recon_core.pipeline.artifacts`, pure Python): the
+service lists and serves exactly the files the stages call artifacts.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
+from recon_core.pipeline.artifacts import (
+    ARTIFACT_DIRS,
+    MEDIA_TYPES,
+    NOT_ARTIFACTS,
+    artifact_paths,
+    is_artifact,
+    media_type,
+)
 
-MEDIA_TYPES: dict[str, str] = {
-    ".step": "model/step", ".stp": "model/step",
-    ".igs": "model/iges", ".iges": "model/iges",
-    ".3dm": "model/vnd.3dm",
-    ".ply": "application/ply",
-    ".stl": "model/stl",
-    ".obj": "model/obj",
-    ".json": "application/json",
-    ".csv": "text/csv; charset=utf-8",
-    ".txt": "text/plain; charset=utf-8",
-    ".dxf": "image/vnd.dxf",
-    ".png": "image/png",
-    ".svg": "image/svg+xml",
-    ".html": "text/html; charset=utf-8",
-    ".npz": "application/octet-stream",
-    ".xyz": "text/plain; charset=utf-8",
-    ".pdf": "application/pdf",
-    ".zip": "application/zip",
-}
+list_artifact_files = artifact_paths
 
-ARTIFACT_DIRS = ("sections",)
-NOT_ARTIFACTS = frozenset({"inputs.json"})
-
-
-def media_type(name: str) -> str:
-    return MEDIA_TYPES.get(Path(name).suffix.lower(), "application/octet-stream")
-
-
-def is_artifact(rel: str) -> bool:
-    """``rel`` is a workspace-relative POSIX path."""
-    parts = rel.split("/")
-    if any(p.startswith(".") for p in parts) or rel in NOT_ARTIFACTS:
-        return False
-    if len(parts) == 1:
-        return True
-    return len(parts) == 2 and parts[0] in ARTIFACT_DIRS
-
-
-def list_artifact_files(root: Path) -> list[Path]:
-    """Artifact files under a local workspace root, sorted by relative name."""
-    out = [p for p in root.iterdir() if p.is_file() and is_artifact(p.name)] \
-        if root.is_dir() else []
-    for d in ARTIFACT_DIRS:
-        sub = root / d
-        if sub.is_dir():
-            out += [p for p in sub.iterdir() if p.is_file() and is_artifact(f"{d}/{p.name}")]
-    return sorted(out, key=lambda p: p.relative_to(root).as_posix())
+__all__ = ["ARTIFACT_DIRS", "MEDIA_TYPES", "NOT_ARTIFACTS", "is_artifact", "list_artifact_files",
+           "media_type"]

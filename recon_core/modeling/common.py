@@ -19,3 +19,10 @@ def lsq_fit(points: np.ndarray, fit: FitParams, base=None, periodic_u: bool | No
                        smoothing=s.smoothing, param_correction=s.param_correction,
                        gn_steps=s.gn_steps, max_iterations=s.max_iterations,
                        min_cell_points=s.min_cell_points)
+
+
+def transform_surface(arr, T: np.ndarray):
+    """A B-spline surface moved by a rigid transform (exact: control points move)."""
+    from dataclasses import replace
+
+    return replace(arr, ctrl=arr.ctrl @ T[:3, :3].T + T[:3, 3])

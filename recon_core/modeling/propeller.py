@@ -49,12 +49,10 @@ def _hub_patch(points: np.ndarray, seg, fit: FitParams) -> Patch | None:
                  idx[keep])
 
 
-def _loop_turn(loop: np.ndarray, axis: np.ndarray) -> float:
-    """Sign of a loop's turning sense seen along the radial direction of its centre."""
+def _loop_area(loop: np.ndarray) -> np.ndarray:
+    """Vector area of a closed polyline (Σ p_i × p_{i+1} / 2): its turning sense."""
     c = loop.mean(axis=0)
-    radial = c - (c @ axis) * axis
-    area = np.cross(loop - c, np.roll(loop, -1, axis=0) - c).sum(axis=0)
-    return float(np.sign(area @ radial))
+    return 0.5 * np.cross(loop - c, np.roll(loop, -1, axis=0) - c).sum(axis=0)
 
 
 def orient_blade_loops(loops: np.ndarray, T_world_prop: np.ndarray) -> np.ndarray:
@@ -66,7 +64,8 @@ def orient_blade_loops(loops: np.ndarray, T_world_prop: np.ndarray) -> np.ndarra
     starts their loop at the leading edge. The majority decides which end is the
     leading edge (the one ahead in the direction of rotation, measured as the angle
     about the shaft) and which way the loops turn; the others are rolled by half a
-    loop and, if need be, reversed. NaN loops are passed through.
+    loop and, if need be, reversed; a loop turning about another axis altogether is
+    dropped (NaN). NaN loops are passed through.
     """
     out = loops.copy()
     ok = ~np.isnan(loops).any(axis=(1, 2))
@@ -81,16 +80,21 @@ def orient_blade_loops(loops: np.ndarray, T_world_prop: np.ndarray) -> np.ndarra
         a = np.arctan2(q[:, 2], q[:, 1])
         return float(np.sign(np.angle(np.exp(1j * (a[1] - a[0])))))
 
-    axis = T_world_prop[:3, 0]
     leads = np.array([lead(loops[i]) if ok[i] else 0.0 for i in range(len(loops))])
     want_lead = 1.0 if leads.sum() >= 0 else -1.0
     for i in np.flatnonzero(ok & (leads != want_lead)):
         closed = loops[i, :-1]
         out[i] = np.concatenate([np.roll(closed, -mid, axis=0), closed[mid:mid + 1]])
-    turns = np.array([_loop_turn(out[i], axis) if ok[i] else 0.0 for i in range(len(out))])
-    want_turn = 1.0 if turns.sum() >= 0 else -1.0
-    for i in np.flatnonzero(ok & (turns != want_turn)):
-        out[i] = out[i, ::-1]
+    # turning sense: as the loop of largest area; a loop at a wide angle to it (a
+    # section folded by a mesh defect) is unusable
+    areas = np.array([_loop_area(out[i]) if ok[i] else np.zeros(3) for i in range(len(out))])
+    ref = areas[int(np.argmax(np.linalg.norm(areas, axis=1)))]
+    for i in np.flatnonzero(ok):
+        cos = float(areas[i] @ ref) / (np.linalg.norm(areas[i]) * np.linalg.norm(ref) + 1e-300)
+        if abs(cos) < 0.5:
+            out[i] = np.nan
+        elif cos < 0:
+            out[i] = out[i, ::-1]
     return out
 
 

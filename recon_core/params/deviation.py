@@ -21,6 +21,9 @@ class DeviationParams(BaseModel):
         le=1000,
         description="Surface tolerance: share of points within ±tolerance_mm",
     )
+    required_share: float = Field(
+        default=0.95, gt=0.0, le=1.0,
+        description="verdict: the share of points (fraction) that must lie within ±tolerance_mm")
     histogram_bins: int = Field(default=41, ge=2, le=2000, description="Number of histogram bins")
     histogram_range: Literal["symmetric", "data"] = Field(
         default="symmetric",

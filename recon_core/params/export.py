@@ -19,12 +19,12 @@ class ExportParams(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     cad_formats: tuple[CadFormat, ...] = Field(
-        ("step", "iges"),
+        ("step", "iges", "3dm", "geomdl_json"),
         max_length=4,
         description="surface files to write: STEP AP214, IGES 5.3, Rhino 3DM, geomdl JSON",
     )
     mesh_formats: tuple[MeshFormat, ...] = Field(
-        ("ply",), max_length=3, description="mesh files to write (PLY binary, STL, OBJ)"
+        ("ply", "stl"), max_length=3, description="mesh files to write (PLY binary, STL, OBJ)"
     )
     sew: bool = Field(True, description="sew neighbouring patches into one shell")
     sew_tolerance_mm: float = Field(

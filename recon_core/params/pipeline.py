@@ -13,6 +13,7 @@ from .fitting import FitParams
 from .io import IngestParams
 from .meshing import MeshParams
 from .registration import RegistrationParams
+from .sections import SectionParams, SegmentationParams
 
 Stage = Literal["ingest", "register", "filter", "mesh", "fit", "deviation", "export", "report"]
 
@@ -50,6 +51,8 @@ class PipelineParams(BaseModel):
     registration: RegistrationParams = Field(default_factory=RegistrationParams)
     filtering: FilterParams = Field(default_factory=FilterParams)
     meshing: MeshParams = Field(default_factory=MeshParams)
+    segmentation: SegmentationParams = Field(default_factory=SegmentationParams)
+    sections: SectionParams = Field(default_factory=SectionParams)
     fitting: FitParams = Field(default_factory=FitParams)
     deviation: DeviationParams = Field(default_factory=DeviationParams)
     export: ExportParams = Field(default_factory=ExportParams)

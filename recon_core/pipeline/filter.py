@@ -43,7 +43,7 @@ def _filter_one(ws: Workspace, params: PipelineParams, unit: str, progress: Prog
 
 
 def _merge(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
-    from ..filtering import filter_merged
+    from ..filtering import bilateral_filter, filter_merged
     from ..io import write_ply
 
     poses, ok = registration_poses(ws)
@@ -58,12 +58,26 @@ def _merge(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -
     normals = np.vstack(nrm) if all(n is not None for n in nrm) else None
     view_of = np.concatenate(idx)
     n_merged = points.shape[0]
-    out_pts, out_nrm, reports = filter_merged(points, normals, params.filtering)
+    # thinning first, then the bilateral filter on its own: the deviation report measures
+    # the thinned points as scanned, the mesh and the surfaces are built on the smoothed
+    fp = params.filtering
+    raw_pts, out_nrm, reports = filter_merged(points, normals, fp.model_copy(update={"bilateral": False}))
+    out_pts = raw_pts
+    if fp.bilateral and raw_pts.shape[0] >= 4:
+        if out_nrm is None:
+            from ..filtering import estimate_normals
+
+            out_nrm = estimate_normals(raw_pts, fp.normals_k)
+        out_pts, rep = bilateral_filter(raw_pts, out_nrm, k=fp.bilateral_k,
+                                        sigma_d_mm=fp.bilateral_sigma_d_mm,
+                                        sigma_n_mm=fp.bilateral_sigma_n_mm,
+                                        iterations=fp.bilateral_iterations)
+        reports.append(rep)
     if out_pts.shape[0] != n_merged:  # thinned: keep the view of the nearest kept point
         from scipy.spatial import cKDTree
 
         view_of = view_of[cKDTree(points).query(out_pts, k=1)[1]]
-    ws.write_arrays(CLOUD, points=out_pts, normals=out_nrm, view_index=view_of)
+    ws.write_arrays(CLOUD, points=out_pts, points_raw=raw_pts, normals=out_nrm, view_index=view_of)
     write_ply(ws.path(MERGED_PLY), out_pts, normals=out_nrm, scalars={"view": view_of.astype(float)})
     ws.write_json(FILTER_REPORT, {
         "views": per_view,
@@ -73,9 +87,15 @@ def _merge(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -
 
 
 def load_cloud(ws: Workspace) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
-    """The filtered, merged cloud: (points (N, 3), normals (N, 3) | None, view index (N,))."""
+    """The filtered, merged, smoothed cloud the mesh and the surfaces are built on:
+    (points (N, 3), normals (N, 3) | None, view index (N,))."""
     a = ws.read_arrays(CLOUD)
     return a["points"], a.get("normals"), a["view_index"]
+
+
+def load_scan_points(ws: Workspace) -> np.ndarray:
+    """(N, 3) the filtered, merged points before smoothing: what the deviation measures."""
+    return ws.read_arrays(CLOUD)["points_raw"]
 
 
 register_stage("filter", Phase("filter", "views", _units, _filter_one, _merge))

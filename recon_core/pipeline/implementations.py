@@ -1,3 +1,3 @@
 """Imports every stage module so that each registers its phases (see `stages`)."""
 
-from . import ingest  # noqa: F401
+from . import deviation, export, filter, fit, ingest, mesh, register, report  # noqa: F401

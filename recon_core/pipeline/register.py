@@ -14,7 +14,7 @@ from ..params import PipelineParams
 from ..types import ProgressFn
 from .ingest import load_views, view_index
 from .stages import Phase, register_stage
-from .store import load_view
+from .store import from_jsonable, load_view, to_jsonable
 from .workspace import Workspace
 
 REGISTRATION = "work/register/registration.json"
@@ -27,7 +27,7 @@ def _prepared_rel(k: int) -> str:
 
 
 def _pair_rel(i: int, j: int) -> str:
-    return f"work/register/pair_{i:03d}_{j:03d}.npz"
+    return f"work/register/pair_{i:03d}_{j:03d}.json"
 
 
 def _hints(views) -> list[np.ndarray] | None:
@@ -110,7 +110,7 @@ def _register_pair(ws: Workspace, params: PipelineParams, unit: str,
         T0 = invert_rigid(hi) @ hj
     result = register_candidate_pair(_load_prepared(ws, i), _load_prepared(ws, j), T0, i, j,
                                      params.registration, n_pair)
-    ws.write_arrays(_pair_rel(i, j), **pair_result_to_arrays(result))
+    save_pair_result(ws, i, j, result)
 
 
 def _solve(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
@@ -128,8 +128,7 @@ def _solve(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -
         return
     n = len(entries)
     prepared = [_load_prepared(ws, k) for k in range(n)]
-    results = [pair_result_from_arrays(ws.read_arrays(_pair_rel(i, j)))
-               for i, j in ws.read_json(_PAIRS)]
+    results = [load_pair_result(ws, i, j) for i, j in ws.read_json(_PAIRS)]
     hints = _hints(load_views(ws)) if ws.read_json(_SCALE)["use_hints"] else None
     res = solve_multiview(n, results, prepared, params.registration, hints, progress)
     out = res.to_dict()
@@ -147,31 +146,14 @@ def registration_poses(ws: Workspace) -> tuple[list[np.ndarray], list[bool]]:
 
 # ---------------------------------------------------------------- (de)serialisation
 
-def pair_result_to_arrays(r) -> dict[str, np.ndarray]:
-    """A ``PairResult`` as plain arrays (for npz), hypotheses included."""
-    alts = r.alternatives
-    return {
-        "ij": np.array([r.i, r.j, r.hypotheses_tried, r.level, int(r.converged)]),
-        "scores": np.array([r.fitness, r.inlier_rmse_mm, r.overlap]),
-        "T_a_b": r.T_a_b, "information": r.information, "reason": np.array(r.reason),
-        "alt_T": np.array([h.T_a_b for h in alts]).reshape(-1, 4, 4),
-        "alt_info": np.array([h.information for h in alts]).reshape(-1, 6, 6),
-        "alt_scores": np.array([[h.overlap, h.fitness, h.inlier_rmse_mm] for h in alts]).reshape(-1, 3),
-        "alt_origin": np.array([h.origin for h in alts] or [""]),
-    }
+def save_pair_result(ws: Workspace, i: int, j: int, result) -> None:
+    ws.write_json(_pair_rel(i, j), to_jsonable(result))
 
 
-def pair_result_from_arrays(a: dict[str, np.ndarray]):
-    from ..registration import Hypothesis, PairResult
+def load_pair_result(ws: Workspace, i: int, j: int):
+    from ..registration import PairResult
 
-    i, j, tried, level, converged = (int(x) for x in a["ij"])
-    alts = tuple(
-        Hypothesis(a["alt_T"][k], float(s[0]), float(s[1]), float(s[2]), str(a["alt_origin"][k]),
-                   a["alt_info"][k])
-        for k, s in enumerate(a["alt_scores"]))
-    f, rmse, overlap = (float(x) for x in a["scores"])
-    return PairResult(i, j, a["T_a_b"], bool(converged), f, rmse, overlap, a["information"],
-                      tried, alts, level, str(a["reason"]))
+    return from_jsonable(PairResult, ws.read_json(_pair_rel(i, j)))
 
 
 register_stage(

@@ -283,6 +283,20 @@ def _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings) -> list[P
     return [out[k] for k in sorted(out)]
 
 
+def register_candidate_pair(a: PreparedView, b: PreparedView, T_init: np.ndarray | None,
+                            i: int, j: int, params: RegistrationParams, n: int = 0) -> PairResult:
+    """:func:`register_pair` of candidate pair number ``n`` with the job's parameters
+    (the per-pair unit of work the service spreads over workers)."""
+    prm = params
+    return register_pair(
+        a, b, T_init, i=i, j=j, method=prm.method,
+        kernel=prm.robust_kernel, finest_level=max(prm.n_levels - 2, 0),
+        n_samples=prm.ransac_samples, top_k=prm.ransac_top_k, use_fgr=prm.use_fgr,
+        use_pca=prm.use_pca,
+        keep=prm.hypotheses_kept, min_overlap=prm.min_overlap, seed=prm.seed + n,
+    )
+
+
 def register_views(
     views: list[View],
     params: RegistrationParams | None = None,
@@ -312,13 +326,7 @@ def register_views(
     results = []
     for n, (i, j) in enumerate(pairs):
         T0 = invert_rigid(hints[i]) @ hints[j] if hints is not None else None
-        results.append(register_pair(
-            prepared[i], prepared[j], T0, i=i, j=j, method=prm.method,
-            kernel=prm.robust_kernel, finest_level=max(prm.n_levels - 2, 0),
-            n_samples=prm.ransac_samples, top_k=prm.ransac_top_k, use_fgr=prm.use_fgr,
-            use_pca=prm.use_pca,
-            keep=prm.hypotheses_kept, min_overlap=prm.min_overlap, seed=prm.seed + n,
-        ))
+        results.append(register_candidate_pair(prepared[i], prepared[j], T0, i, j, prm, n))
         report_progress(progress, 0.15 + 0.6 * (n + 1) / len(pairs),
                         f"registered pair {i}-{j} ({n + 1}/{len(pairs)})")
     t2 = time.perf_counter()

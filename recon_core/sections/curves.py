@@ -95,10 +95,10 @@ def blade_loops(mesh, T_world_prop: np.ndarray, blade_count: int, tip_radius_mm:
             ux = [unroll(p, T, s.value_mm, th) for p in pieces]
             try:
                 bp = blade_parameters(ux, s.value_mm, R)
-            except FittingError:
+                loops[k, i] = section_loop_3d(ux, bp, T, th, n_side)
+            except FittingError:  # a section too broken to analyse: left NaN
                 row.append(None)
                 continue
-            loops[k, i] = section_loop_3d(ux, bp, T, th, n_side)
             row.append(bp)
         params.append(row)
     return loops, params
