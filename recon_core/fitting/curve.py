@@ -218,7 +218,7 @@ def fit_curves_common(
         # must keep data on both sides of a new knot (Schoenberg-Whitney per section)
         per_section = np.bincount(sec * lay.n_spans + span_of,
                                   minlength=K * lay.n_spans).reshape(K, lay.n_spans).min(axis=0)
-        split = bad[per_section[bad] >= 2 * (p + 1)]
+        split = bad[(count[bad] >= 2 * (p + 1)) & (per_section[bad] >= 2)]
         split = split[np.argsort(-stat[split], kind="stable")][:budget]
         if split.size == 0 or it == max_iterations:
             break
