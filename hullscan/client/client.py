@@ -22,6 +22,7 @@ import json
 import os
 import time
 from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -303,6 +304,7 @@ class Client:
                 progress(art.size, art.size)
             return target
         part = target.with_name(target.name + ".part")
+        digest = ""
         for attempt in range(self.retries + 1):
             have = part.stat().st_size if part.exists() else 0
             if have > art.size:
@@ -311,34 +313,48 @@ class Client:
             headers = {"Range": f"bytes={have}-", "If-Range": f'"{art.sha256}"'} \
                 if 0 < have < art.size else {}
             try:
-                self._fetch(art, part, have, headers, progress)
+                digest = self._fetch(art, part, have if headers else 0, headers, progress)
                 break
             except RETRYABLE as e:
                 if attempt == self.retries:
                     raise TransferError(f"{name}: download kept failing: {e}") from e
                 time.sleep(min(0.2 * 2 ** attempt, 5.0))
-        if part.stat().st_size != art.size or file_sha256(part) != art.sha256:
+        if part.stat().st_size != art.size or digest != art.sha256:
             part.unlink()
             raise TransferError(f"{name}: downloaded bytes do not match the artifact's sha256")
         os.replace(part, target)
         return target
 
     def _fetch(self, art: ArtifactInfo, part: Path, have: int, headers: dict[str, str],
-               progress: BytesProgress | None) -> None:
+               progress: BytesProgress | None) -> str:
+        """Stream the artifact into ``part`` (appending after ``have`` bytes on a 206);
+        returns the sha256 of the whole file, hashed as it arrives."""
+        h = hashlib.sha256()
         with self.http.stream("GET", art.url, headers=headers) as r:
             if r.status_code == 200:
                 have, mode = 0, "wb"
             elif r.status_code == 206:
                 mode = "ab"
+                with open(part, "rb") as old:
+                    while block := old.read(1 << 20):
+                        h.update(block)
             else:
                 r.read()
                 raise _api_error(r)
-            with open(part, mode) as f:
+            # hash block k in a thread (hashlib releases the GIL) while block k + 1 arrives
+            with open(part, mode) as f, ThreadPoolExecutor(1) as pool:
+                pending = None
                 for block in r.iter_bytes(1 << 20):
                     f.write(block)
+                    if pending is not None:
+                        pending.result()
+                    pending = pool.submit(h.update, block)
                     have += len(block)
                     if progress:
                         progress(have, art.size)
+                if pending is not None:
+                    pending.result()
+        return h.hexdigest()
 
     def download_all(self, job_id: str, dest: str | os.PathLike[str], *,
                      progress: Callable[[str, int, int], None] | None = None) -> list[Path]:
