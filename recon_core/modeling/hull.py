@@ -23,7 +23,7 @@ from .common import lsq_fit, transform_surface
 from .result import ModelResult, Patch
 
 SKIN_STATIONS = 41
-SECTION_POINTS = 60
+SECTION_POINTS = 150
 END_MARGIN = 0.01  # of the length, kept off the hull's ends for the cuts
 
 
@@ -42,45 +42,72 @@ def _resample(run: np.ndarray, n: int) -> np.ndarray:
     return np.stack([np.interp(t, s, run[:, k]) for k in range(3)], axis=1)
 
 
-def half_section(section, side: int, n: int = SECTION_POINTS) -> np.ndarray | None:
-    """The longest run of a station's points on one side (``side`` +1 port, -1
-    starboard), keel to sheer, resampled to n points by arc length; None if none."""
-    best, best_len = None, 0.0
-    for p in section.polylines:
-        keep = side * p[:, 1] >= -1e-6
-        edges = np.diff(np.concatenate([[0], keep.astype(np.int8), [0]]))
-        for a, b in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True):
-            run = p[a:b]
-            length = float(np.linalg.norm(np.diff(run, axis=0), axis=1).sum()) if b - a > 1 else 0.0
-            if length > best_len:
-                best, best_len = run, length
-    if best is None or best.shape[0] < 4:
+def half_section(section, side: int, centre_z_mm: float, n: int = SECTION_POINTS) -> np.ndarray | None:
+    """One side of a station (``side`` +1 port, -1 starboard), keel to deck, as n points.
+
+    A scanned hull's mesh has holes (the flat of bottom seen at grazing angles, the
+    deck edge), so a station comes in pieces. All its points on that side are ordered
+    by their angle about the point (y = 0, z = ``centre_z_mm``) inside the section —
+    a ship section is star-shaped from there, from the keel (-90°) up the side to the
+    deck or sheer (+90°) — and resampled by arc length along that order; holes are
+    bridged by straight lines. None if the side has too few points.
+    """
+    pts = [p[side * p[:, 1] >= -1e-6] for p in section.polylines]
+    P = np.concatenate([p for p in pts if p.shape[0]] or [np.zeros((0, 3))])
+    if P.shape[0] < 8:
         return None
-    if best[0, 2] > best[-1, 2]:
-        best = best[::-1]
-    return _resample(best, n)
+    ang = np.arctan2(P[:, 2] - centre_z_mm, side * P[:, 1])
+    P = P[np.argsort(ang, kind="stable")]
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(P, axis=0), axis=1) > 1e-9])
+    P = P[keep]
+    return _resample(P, n) if P.shape[0] >= 4 else None
 
 
-def _longest_valid_block(valid: np.ndarray) -> slice:
-    best, start, best_range = 0, None, slice(0, 0)
-    for i, ok in enumerate(np.append(valid, False)):
-        if ok and start is None:
-            start = i
-        elif not ok and start is not None:
-            if i - start > best:
-                best, best_range = i - start, slice(start, i)
-            start = None
-    return best_range
+def consistent_stations(runs: list[np.ndarray | None], tol: float = 0.05) -> np.ndarray:
+    """(K,) bool: the stations whose half-section agrees with its neighbours'.
+
+    A mesh hole at the turn of the bilge or the deck edge cuts a station's run short,
+    and the longest remaining piece is then another part of the section: skinning
+    through it would fold the surface. A run is kept when its length and its end
+    point lie within ``tol`` (of the median run length) of the running median of the
+    five nearest stations.
+    """
+    n = len(runs)
+    ok = np.array([r is not None for r in runs])
+    feats = np.full((n, 4), np.nan)
+    for i, r in enumerate(runs):
+        if r is not None:
+            feats[i] = [np.linalg.norm(np.diff(r, axis=0), axis=1).sum(), *r[-1]]
+    if ok.sum() < 3:
+        return ok
+    scale = float(np.nanmedian(feats[:, 0]))
+    keep = ok.copy()
+    for i in np.flatnonzero(ok):
+        lo, hi = max(0, i - 2), min(n, i + 3)
+        med = np.nanmedian(feats[lo:hi], axis=0)
+        if np.abs(feats[i, 0] - med[0]) > tol * scale or \
+                np.linalg.norm(feats[i, 2:] - med[2:]) > tol * scale:
+            keep[i] = False
+    return keep
+
+
+def _longest_block(valid: np.ndarray, max_gap: int = 2) -> np.ndarray:
+    """Indices of the longest run of valid stations, bridging gaps of ``max_gap``."""
+    idx = np.flatnonzero(valid)
+    if idx.size == 0:
+        return idx
+    breaks = np.flatnonzero(np.diff(idx) > max_gap + 1)
+    blocks = np.split(idx, breaks + 1)
+    return max(blocks, key=len)
 
 
 def _skin_side(mesh_h: Mesh, xs: np.ndarray, side: int, fit: FitParams, warnings: list[str]):
     """(SurfaceFit in the hull frame, x range) of one side, or None."""
     secs = stations(mesh_h, xs)
-    runs = [half_section(s, side) for s in secs]
-    z_ext = np.array([np.ptp(r[:, 2]) if r is not None else 0.0 for r in runs])
-    valid = z_ext >= 0.5 * np.median(z_ext[z_ext > 0]) if (z_ext > 0).any() else z_ext > 0
-    block = _longest_valid_block(valid)
-    chosen = [runs[i] for i in range(block.start, block.stop)]
+    zc = 0.5 * float(mesh_h.vertices[:, 2].min() + mesh_h.vertices[:, 2].max())
+    runs = [half_section(s, side, zc) for s in secs]
+    chosen_idx = _longest_block(consistent_stations(runs))
+    chosen = [runs[i] for i in chosen_idx]
     name = "port" if side > 0 else "starboard"
     if len(chosen) < 4:
         warnings.append(f"{name} side: only {len(chosen)} usable stations, not skinned")
@@ -96,7 +123,7 @@ def _skin_side(mesh_h: Mesh, xs: np.ndarray, side: int, fit: FitParams, warnings
     except FittingError as e:
         warnings.append(f"{name} side: skinning failed: {e}")
         return None
-    return f, (float(xs[block.start]), float(xs[block.stop - 1]))
+    return f, (float(xs[chosen_idx[0]]), float(xs[chosen_idx[-1]]))
 
 
 def model_hull(points: np.ndarray, normals: np.ndarray | None, mesh: Mesh,
@@ -131,7 +158,8 @@ def model_hull(points: np.ndarray, normals: np.ndarray | None, mesh: Mesh,
                        T_world_hull=T if sp.regions_in_hull_frame else None)
     regions = {n: split.labels == k for k, n in enumerate(split.names[:-1])}
     if bulb is not None and "bulb" not in regions:
-        regions["bulb"] = ((P[:, 0] - bulb.neck_x_mm) * bulb.bow_sign > 0) & (P[:, 2] < bulb.neck_z_mm)
+        # the bulb's x values are bow-signed (``recon_core.segmentation.Bulb``)
+        regions["bulb"] = (P[:, 0] * bulb.bow_sign > bulb.neck_x_mm) & (P[:, 2] < bulb.neck_z_mm)
     in_region = np.zeros(P.shape[0], dtype=bool)
     for m in regions.values():
         in_region |= m
@@ -139,7 +167,7 @@ def model_hull(points: np.ndarray, normals: np.ndarray | None, mesh: Mesh,
     report_progress(progress, 0.3, "hull: skinning the sides")
     xs_skin = _positions(None, None, SKIN_STATIONS, lo[0], hi[0])
     if bulb is not None:  # the sides stop at the bulb's neck
-        xs_skin = xs_skin[(xs_skin - bulb.neck_x_mm) * bulb.bow_sign < 0]
+        xs_skin = xs_skin[xs_skin * bulb.bow_sign < bulb.neck_x_mm]
     covered = np.zeros(P.shape[0], dtype=bool)
     for side, name in ((1, "port_side"), (-1, "starboard_side")):
         got = _skin_side(mesh_h, xs_skin, side, fit_params, warnings)

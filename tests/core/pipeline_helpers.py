@@ -1,0 +1,39 @@
+"""Simulated jobs for the pipeline tests: scans written as files, run like a user would."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from recon_core import synthetic as syn
+from recon_core.params import PipelineParams
+from recon_core.pipeline import Workspace, run_pipeline
+from recon_core.types import invert_rigid, transform_points
+
+
+def run_job(scans, workdir: Path, params: dict | None = None, until: str = "report"):
+    """Write the scans as PLY, run the pipeline on them; returns the workspace."""
+    files = syn.write_scans(scans, workdir / "scans", fmt="ply")
+    ws = Workspace(workdir / "job")
+    for f in files:
+        ws.add_input(f.name, f, copy=False)
+    p = PipelineParams.model_validate({**(params or {}), "until": until})
+    run_pipeline(ws, p)
+    return ws
+
+
+def estimated_poses(ws: Workspace) -> list[np.ndarray]:
+    reg = ws.read_json("work/register/registration.json")
+    return [np.asarray(v["T_world_view"]) for v in reg["views"]]
+
+
+def T_true_est(scans, ws: Workspace) -> np.ndarray:
+    """The map from the job's world (the reference view's frame) to the simulator's."""
+    reg = ws.read_json("work/register/registration.json")
+    r = int(reg["reference"])
+    return scans[r].T_world_view @ invert_rigid(estimated_poses(ws)[r])
+
+
+def to_truth(scans, ws: Workspace, points: np.ndarray) -> np.ndarray:
+    return transform_points(T_true_est(scans, ws), points)
