@@ -87,8 +87,11 @@ def baseline(views, voxel: float) -> list[np.ndarray]:
     return [np.asarray(node.pose).copy() for node in pg.nodes]
 
 
-def _errors(truth, est, views, n_turns=1) -> dict:
-    M = all_pair_errors(truth, est, views, n_turns)
+def _errors(truth, est, views, n_turns=1, failed=()) -> dict:
+    """Pair errors over the registered views (failed views are reported, not scored)."""
+    M = all_pair_errors(truth, est, views, n_turns, skip=tuple(failed))
+    if np.all(np.isnan(M)):
+        return {"max_mm": float("nan"), "median_mm": float("nan")}
     return {"max_mm": float(np.nanmax(M)), "median_mm": float(np.nanmedian(M))}
 
 
@@ -111,7 +114,7 @@ def case_multiview(name, views, truth, repeats, n_turns=1, voxel_baseline=None) 
         "ours_s_all": all_t,
         "baseline_s": t_base,
         "speedup": t_base / t_ours,
-        "ours_errors": _errors(truth, res.T_world_view, views, n_turns),
+        "ours_errors": _errors(truth, res.T_world_view, views, n_turns, res.failed),
         "baseline_errors": _errors(truth, est_b, views, n_turns),
         "ours_timings": res.timings,
         "failed_views": res.failed,
@@ -171,7 +174,7 @@ def case_steps_1m(repeats: int) -> dict:
         "open3d_pairs_s": b2 - b1,
         "overhead_prepare": (t1 - t0) / (b1 - b0),
         "overhead_pairs": (t2 - t1) / (b2 - b1),
-        "errors_mod_blades": _errors(truth, res.T_world_view, views, 4),
+        "errors_mod_blades": _errors(truth, res.T_world_view, views, 4, res.failed),
         "failed_views": res.failed,
     }
 

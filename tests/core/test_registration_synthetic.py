@@ -86,7 +86,7 @@ def test_hull_pair_robust_start_finds_the_basin(hull_pair_errors):
 @pytest.mark.slow
 @pytest.mark.xfail(
     reason="accuracy along the hull's nearly free sliding direction (eigenvalue ratio ~1e-3): "
-    "measured 17/20 within 0.2 mm, all 20 within 0.41 mm, median 0.15 mm",
+    "measured 18/20 within 0.2 mm, all 20 within 0.27 mm (worst 0.262), median 0.10 mm",
     strict=False,
 )
 def test_hull_pair_robust_start_19_of_20_within_0_2_mm(hull_pair_errors):
