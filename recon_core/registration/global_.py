@@ -24,7 +24,7 @@ import numpy as np
 import open3d as o3d
 from scipy.spatial import cKDTree
 
-from ..errors import ParameterError
+from ..errors import RegistrationError, ParameterError
 from .svd_icp import best_fit_transform, best_fit_transform_batch
 
 
@@ -154,7 +154,10 @@ def ransac_hypotheses(
             inl = np.sum((B @ T[:3, :3].T + T[:3, 3] - A) ** 2, axis=1) < inlier_mm**2
             if inl.sum() < 3:
                 break
-            T = best_fit_transform(B[inl], A[inl])
+            try:
+                T = best_fit_transform(B[inl], A[inl])
+            except RegistrationError:  # inliers on a line: keep the sampled estimate
+                break
         n_in = int(np.sum(np.sum((B @ T[:3, :3].T + T[:3, 3] - A) ** 2, 1) < inlier_mm**2))
         out.append((T, n_in))
     out.sort(key=lambda h: -h[1])

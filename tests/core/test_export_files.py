@@ -214,7 +214,8 @@ def test_geomdl_json_errors(tmp_path):
 
 def test_export_params():
     p = ExportParams()
-    assert p.cad_formats == ("step", "iges") and p.sew and p.sew_tolerance_mm == 0.1
+    assert p.cad_formats == ("step", "iges", "3dm", "geomdl_json") and p.sew
+    assert p.sew_tolerance_mm == 0.1 and p.mesh_formats == ("ply", "stl")
     assert ExportParams(sew_tolerance_mm=0.5, trim=True).trim
     for bad in (
         {"sew_tolerance_mm": 0.0},
