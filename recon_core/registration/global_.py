@@ -24,7 +24,7 @@ import numpy as np
 import open3d as o3d
 from scipy.spatial import cKDTree
 
-from ..errors import RegistrationError, ParameterError
+from ..errors import ParameterError, RegistrationError
 from .svd_icp import best_fit_transform, best_fit_transform_batch
 
 
