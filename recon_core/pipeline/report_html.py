@@ -5,14 +5,14 @@ into HTML with inline CSS, no script and no external asset: the pictures beside 
 (deviation map, histogram, body plan, section plots) are embedded as ``data:`` URIs,
 and the artifacts are linked by their relative names (they sit beside report.html in
 the job directory, and at ``/v1/jobs/{id}/artifacts/{name}`` in the service, where
-the same relative links resolve).
+the same relative links resolve). ``pipeline.report`` calls it for ``report.html``.
 
 Sections appear only where the report has the data, so a partial job (``until``)
 or an older ``report_version`` still renders. The verdict compares the share of
 points within ±tolerance (the paper's error analysis, its figs. 11 and 17: "most"
-points within a range) against the required share (``acceptance.required_share``
-in the report, default 95 %); a report that states its own ``verdict`` is shown as
-stated.
+points within a range) against the required share (``deviation.required_share`` of
+the parameters, default 95 %); a report that states its own ``verdict`` (the report
+stage does) is shown as stated.
 """
 
 from __future__ import annotations
@@ -125,7 +125,8 @@ def verdict(report: Mapping[str, Any]) -> tuple[str, str]:
         return "unknown", "no deviation analysis in this report: no verdict"
     tol = st.get("tolerance_mm") or _get(report, "deviation", "tolerance_mm") or \
         _get(report, "parameters", "deviation", "tolerance_mm")
-    need = _get(report, "acceptance", "required_share", default=DEFAULT_REQUIRED_SHARE)
+    need = _get(report, "acceptance", "required_share") or \
+        _get(report, "parameters", "deviation", "required_share") or DEFAULT_REQUIRED_SHARE
     share = float(st["within_tolerance"])
     ok = share >= float(need)
     rng = st.get("main_range_mm")
@@ -281,9 +282,19 @@ def _processing(report: Mapping[str, Any]) -> str:
     if isinstance(surfs, list) and surfs:
         out += ["<h2>Surfaces</h2>", _table(("surface", "degree", "control points", "rms mm",
                                              "max mm"), [
-            (s.get("name"), _Raw(_e(s.get("degree"))), _Raw(_e(s.get("n_ctrl"))), s.get("rms_mm"),
-             s.get("max_mm")) for s in surfs if isinstance(s, Mapping)])]
+            (s.get("name"), _Raw(_pair(s, "degree")), _Raw(_pair(s, "n_ctrl")), s.get("rms_mm"),
+             _first(s, "max_deviation_mm", "max_mm")) for s in surfs if isinstance(s, Mapping)])]
     return "".join(out)
+
+
+def _pair(s: Mapping[str, Any], key: str) -> str:
+    """``degree`` / ``n_ctrl`` as ``u × v`` from ``key`` (a pair) or ``key_u`` and ``key_v``."""
+    v = s.get(key)
+    if v is None and (f"{key}_u" in s or f"{key}_v" in s):
+        v = (s.get(f"{key}_u"), s.get(f"{key}_v"))
+    if isinstance(v, (list, tuple)):
+        return " × ".join(_e(x) for x in v)
+    return "–" if v is None else _e(v)
 
 
 def _propeller(report: Mapping[str, Any]) -> str:
@@ -293,7 +304,7 @@ def _propeller(report: Mapping[str, Any]) -> str:
     facts = [(label, _first(p, *keys)) for label, keys in (
         ("blades Z", ("Z", "n_blades", "blades")), ("diameter D mm", ("D", "diameter_mm", "D_mm")),
         ("hub radius mm", ("hub_radius_mm", "hub_radius")),
-        ("sense", ("rotation", "right_handed")))]
+        ("right-handed", ("right_handed",)))]
     out = ["<h2>Propeller</h2>", _table(("", ""), [f for f in facts if f[1] is not None])]
     secs = _first(p, "sections", "blade", "blade_parameters")
     if isinstance(secs, list) and secs:

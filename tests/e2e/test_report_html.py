@@ -104,11 +104,13 @@ def job_dir(tmp_path: Path) -> tuple[dict[str, Any], Path, np.ndarray]:
         "filtering": {"views": [{"name": "station_0", "n_in": 10000, "n_noise": 120,
                                  "n_out": 7000}], "merged": {"n_points": 14000}},
         "mesh": {"n_vertices": 5000, "n_triangles": 9800, "method": "poisson"},
-        "surfaces": [{"name": "blade_1", "degree": [3, 3], "n_ctrl": [12, 9], "rms_mm": 0.11,
-                      "max_mm": 0.93}],
+        "surfaces": [{"name": "blade_1", "degree_u": 3, "degree_v": 3, "n_ctrl_u": 12,
+                      "n_ctrl_v": 9, "rms_mm": 0.11, "max_deviation_mm": 0.93},
+                     {"name": "hub", "degree": [3, 2], "n_ctrl": [8, 5], "rms_mm": 0.05,
+                      "max_mm": 0.2}],
         "deviation": {"method": "surface", "stats": st.to_dict(), "per_patch": {
             "blade_1": st.to_dict()}, "outside_count": 12},
-        "propeller": {"Z": 4, "D": 250.0, "hub_radius_mm": 25.0, "sections": [
+        "propeller": {"Z": 4, "diameter_mm": 250.0, "hub_radius_mm": 25.0, "blade_parameters": [
             {"r_over_R": r, "chord_mm": 50 + 10 * r, "pitch_mm": 200.0 + r, "rake_mm": 0.5,
              "skew_deg": 10 * r, "max_thickness_mm": 4.0 - r} for r in (0.3, 0.5, 0.7, 0.9)]},
         "warnings": [{"message": "view station_2 did not register and was left out"}],
@@ -156,6 +158,11 @@ def test_tables_and_numbers(job_dir: tuple[dict[str, Any], Path, np.ndarray]) ->
     prop = find_table(page, "r/R")
     assert [float(r[0]) for r in prop[1:]] == [0.3, 0.5, 0.7, 0.9]
     assert [float(r[1]) for r in prop[1:]] == pytest.approx([53, 55, 57, 59])
+    facts = dict(r for t in page.tables for r in t if len(r) == 2)
+    assert facts["blades Z"] == "4" and float(facts["diameter D mm"]) == 250.0
+    surf = find_table(page, "surface")
+    assert surf[1][:3] == ["blade_1", "3 × 3", "12 × 9"] and surf[2][:3] == ["hub", "3 × 2", "8 × 5"]
+    assert float(surf[1][4]) == 0.93
     html = render_report_html(report, d)
     assert "weakly constrained rotation" in html and "left out" in html
 

@@ -151,8 +151,11 @@ function reportNumbers(report) {
   const dev = report.deviation || {};
   const st = dev.stats || dev;
   if (st && st.within_tolerance !== undefined && st.within_tolerance !== null) {
-    const need = (report.acceptance && report.acceptance.required_share) || 0.95;
-    const pass = report.verdict && "pass" in report.verdict ? report.verdict.pass : st.within_tolerance >= need;
+    const v = report.verdict || {};
+    const need = v.required_share
+      || (report.parameters && report.parameters.deviation && report.parameters.deviation.required_share)
+      || 0.95;
+    const pass = "pass" in v ? v.pass : st.within_tolerance >= need;
     out.push(h("div", { id: "verdict", class: `verdict ${pass ? "pass" : "fail"}` },
       `${pass ? "PASS" : "FAIL"}: ${(100 * st.within_tolerance).toFixed(1)} % of ${st.count} points within ±${st.tolerance_mm} mm (required ${(100 * need).toFixed(0)} %)`));
     const pc = st.percentiles_mm || {};
@@ -165,11 +168,22 @@ function reportNumbers(report) {
       v.name, v.fitness, v.inlier_rmse_mm, v.failed ? `failed: ${v.reason || ""}` : (v.converged === false ? "not converged" : "converged")])));
   }
   const prop = report.propeller;
-  const secs = prop && (prop.sections || prop.blade);
+  const secs = prop && (prop.blade_parameters || prop.sections || prop.blade);
   if (Array.isArray(secs) && secs.length) {
-    out.push(h("h3", {}, `Propeller${prop.Z ? `: Z = ${prop.Z}` : ""}${prop.D ? `, D = ${fmt(prop.D, 1)} mm` : ""}`),
+    const D = prop.diameter_mm || prop.D;
+    out.push(h("h3", {}, `Propeller${prop.Z ? `: Z = ${prop.Z}` : ""}${D ? `, D = ${fmt(D, 1)} mm` : ""}`),
       table(["r/R", "chord mm", "pitch mm", "rake mm", "skew °", "thickness mm"], secs.map((s) => [
         s.r_over_R, s.chord_mm, s.pitch_mm, s.rake_mm, s.skew_deg, s.max_thickness_mm])));
+  }
+  const hull = report.hull;
+  if (hull && (hull.length_mm || hull.beam_mm)) {
+    out.push(h("h3", {}, "Hull"), table(["length mm", "beam mm", "depth mm", "stations", "waterlines"], [[
+      hull.length_mm, hull.beam_mm, hull.depth_mm, (hull.stations_x_mm || []).length,
+      (hull.waterlines_z_mm || []).length]]));
+  }
+  if (Array.isArray(report.surfaces) && report.surfaces.length) {
+    out.push(h("h3", {}, "Surfaces"), table(["surface", "rms mm", "max mm", "within tolerance"],
+      report.surfaces.map((x) => [x.name, x.rms_mm, x.max_deviation_mm ?? x.max_mm, x.within_tolerance])));
   }
   if (Array.isArray(report.warnings) && report.warnings.length) {
     out.push(h("ul", { class: "warn" }, report.warnings.map((w) => h("li", {}, w.message || String(w)))));
