@@ -137,15 +137,18 @@ def closest_on_triangles(
         (va <= 0) & ((d4 - d3) >= 0) & ((d5 - d6) >= 0),  # edge BC
     ]
     region = np.select(conds, [1, 2, 3, 4, 5, 6], default=0)
-    feet = [
-        A + fv[:, None] * ab + fw[:, None] * ac,
-        A,
-        B,
-        A + t_ab[:, None] * ab,
-        C,
-        A + t_ac[:, None] * ac,
-        B + t_bc[:, None] * (C - B),
-    ]
+    # every candidate is formed and np.select keeps one: the NaNs of the branches not
+    # taken (a degenerate triangle's zero denominators) are never used
+    with np.errstate(invalid="ignore"):
+        feet = [
+            A + fv[:, None] * ab + fw[:, None] * ac,
+            A,
+            B,
+            A + t_ab[:, None] * ab,
+            C,
+            A + t_ac[:, None] * ac,
+            B + t_bc[:, None] * (C - B),
+        ]
     foot = np.select([region[:, None] == k for k in range(7)], feet)
     feature = np.array([FACE, VERTEX, VERTEX, EDGE, VERTEX, EDGE, EDGE])[region]
     which = np.array([0, 0, 1, 0, 2, 2, 1])[region]

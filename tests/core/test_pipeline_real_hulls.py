@@ -24,11 +24,23 @@ HULLS = {
 }
 
 
+def _under_keel(V: np.ndarray) -> np.ndarray:
+    """Three tripods under the hull in the dock (along the keel, off the centreline), so
+    that the flat of bottom is seen at moderate incidence as a shipyard scans it."""
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    c = 0.5 * (lo + hi)
+    length = hi[0] - lo[0]
+    z = lo[2] - 0.8 * (hi[2] - lo[2])
+    return np.array([[c[0] + f * length, c[1] + s * 0.3 * (hi[1] - lo[1]), z]
+                     for f, s in ((-0.3, 1.0), (0.0, -1.0), (0.3, 1.0))])
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(HULLS))
 def test_real_hull_surfaces_within_a_millimetre_of_the_design(name, shared_data, tmp_path):
     V, F = syn.load_mesh(shared_data / HULLS[name], unit="m")
-    V, F, stations = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
+    V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
+    stations = np.vstack([ring, _under_keel(V)])
     scans = syn.simulate_scans(V, F, stations, points_per_view=120_000, noise_sigma_mm=0.3,
                                outlier_fraction=0.01, seed=2)
     ws = run_job(scans, tmp_path, {"object": {"kind": "hull"}}, until="fit")
