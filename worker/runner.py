@@ -33,6 +33,9 @@ from .sync import JobWorkspace
 
 log = logging.getLogger("hullscan.worker")
 
+JOB_INFO = "job.json"
+"""Top-level workspace file the report stage reads (``recon_core.pipeline.report``)."""
+
 
 class Stopped(Exception):
     """The job was cancelled, restarted or deleted, or our lease was lost."""
@@ -194,6 +197,9 @@ def _execute(settings: Settings, claim: tx.Claim, worker: str, hb: Heartbeat) ->
     with JobWorkspace(settings, storage, claim.job_id) as jw:
         ws = jw.ws
         kind = claim.kind
+        info = {"job_id": claim.job_id, "run": claim.run}
+        if not ws.exists(JOB_INFO) or ws.read_json(JOB_INFO) != info:
+            ws.write_json(JOB_INFO, info)  # the report stage names the job and run
         if kind == "plan":
             if claim.reset:
                 reset_from(ws, claim.stage)

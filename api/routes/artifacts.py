@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
 from typing import Annotated, Any
 from urllib.parse import quote
 
 from fastapi import APIRouter, Header, Request, Response
-from fastapi.responses import JSONResponse, StreamingResponse
+from fastapi.responses import StreamingResponse
 from sqlalchemy import select
 
 from services.db import session_scope
@@ -95,12 +94,13 @@ def download(job_id: str, name: str, request: Request, tenant: TenantDep,
             responses={200: {"content": {"application/json": {}},
                              "description": "report.json; schema: report.schema.json"}})
 def report(job_id: str, tenant: TenantDep, settings: SettingsDep,
-           storage: StorageDep) -> JSONResponse:
+           storage: StorageDep) -> Response:
     try:
         a = _artifact(settings, tenant, job_id, "report.json")
     except NotFound as e:
         if e.code == "artifact_not_found":
             raise NotFound(f"job {job_id} has no report yet", code="report_not_ready") from e
         raise
-    data = json.loads(storage.read_bytes(job_key(job_id, a.name)))
-    return JSONResponse(data, headers={"ETag": f'"{a.sha256}"'})
+    # the stored bytes as they are (its ETag is the artifact's; no re-encoding)
+    return Response(storage.read_bytes(job_key(job_id, a.name)), media_type="application/json",
+                    headers={"ETag": f'"{a.sha256}"'})

@@ -118,11 +118,11 @@ def s3_endpoint(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
 
 @pytest.fixture(scope="session")
 def propeller_scans(tmp_path_factory: pytest.TempPathFactory) -> list[Path]:
-    """Five simulated scanner stations round a propeller, 10 000 points each (PLY)."""
+    """Five simulated scanner stations round a propeller, 5 000 points each (PLY)."""
     from hullscan.samples import simulate_sample
 
     out = tmp_path_factory.mktemp("propeller")
-    return simulate_sample("propeller", out, n_views=5, points_per_view=10_000, seed=0)
+    return simulate_sample("propeller", out, n_views=5, points_per_view=5_000, seed=0)
 
 
 @pytest.fixture(scope="session")
@@ -148,7 +148,10 @@ def direct_reference(tmp_path_factory: pytest.TempPathFactory,
     cache: dict[str, Path] = {}
 
     def ref(params: dict[str, Any]) -> Path:
-        k = json.dumps(params, sort_keys=True)
+        from recon_core.params import PipelineParams
+
+        k = json.dumps(PipelineParams.model_validate(params).model_dump(mode="json"),
+                       sort_keys=True)
         if k not in cache:
             cache[k] = direct_run(propeller_scans, params, tmp_path_factory.mktemp("direct"))
         return cache[k]

@@ -33,7 +33,7 @@ def _example() -> dict[str, Any]:
     eye = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]]
     return {
         "report_version": "1", "job_id": "4b1f0f6a0e2c4a57b1b3c9d1e2f30405", "run": 1,
-        "created": "2026-01-05T10:00:00+00:00", "object": {"kind": "propeller"},
+        "created": "2026-01-05T10:00:00+00:00", "object_kind": "propeller",
         "inputs": [{"name": "st0.ply", "sha256": "a" * 64, "size": 1200, "unit": "mm"}],
         "parameters": {"until": "report"},
         "library_versions": {"hullscan": "0.1.0", "numpy": "2.1.0"},
@@ -47,11 +47,15 @@ def _example() -> dict[str, Any]:
         "filtering": {"views": [{"name": "st0", "n_in": 10, "n_out": 9, "steps": []}],
                       "merged": {"n_in": 9, "n_out": 9, "steps": []}},
         "mesh": {"method": "poisson", "n_vertices": 100, "n_triangles": 196},
-        "surfaces": [{"name": "blade_1", "degree": [3, 3], "n_ctrl": [12, 9], "rms_mm": 0.2}],
-        "deviation": {"method": "bspline", "n_points": 9, "counted": 9, "outside_count": 0,
-                      "unconverged_count": 0, "surface_error_mm": 0.0, "stats": _stats([4, 5]),
-                      "per_patch": {"blade_1": _stats([4, 5])}, "meta": {}},
-        "propeller": {"blades": 4, "sections": [{"r_R": 0.7, "pitch_mm": 250.0}]},
+        "surfaces": [{"name": "blade_1", "kind": "skinned", "degree_u": 3, "degree_v": 3,
+                      "n_ctrl_u": 12, "n_ctrl_v": 9, "rms_mm": 0.2, "max_deviation_mm": 0.9,
+                      "tolerance_mm": 1.0, "within_tolerance": True}],
+        "deviation": {"n_points": 9, "statistics": _stats([4, 5]),
+                      "histogram": _stats([4, 5])["histogram"],
+                      "per_patch": {"blade_1": _stats([4, 5])}, "outside_count": 0,
+                      "tolerance_mm": 0.5},
+        "sections": {"kind": "propeller", "blade_count": 4,
+                     "blade_parameters": [{"r_over_R": 0.7, "pitch_mm": 250.0}]},
         "timings": {"ingest": 0.1, "report": 0.01},
         "artifacts": [{"name": "surface.step", "size": 10, "sha256": "b" * 64},
                       {"name": "sections/r07.csv", "size": 5}],
@@ -74,8 +78,10 @@ def test_accepts_a_complete_report() -> None:
     (("registration", "views", 0, "T_world_view"), [[1, 0, 0], [0, 1, 0], [0, 0, 1]]),
     (("registration", "views", 0, "fitness"), 1.5),
     (("registration", "pairs", 0, "overlap"), -0.2),
-    (("deviation", "stats", "histogram", "counts"), [4, -1]),
-    (("deviation", "stats", "std_mm"), -1.0),
+    (("deviation", "histogram", "counts"), [4, -1]),
+    (("deviation", "statistics", "std_mm"), -1.0),
+    (("deviation", "per_patch", "blade_1", "histogram", "counts"), [1.5]),
+    (("sections", "blade_parameters", 0, "r_over_R"), 1.3),
     (("deviation", "per_patch", "blade_1", "count"), "nine"),
     (("timings", "ingest"), -0.1),
     (("artifacts", 0, "name"), "../../etc/passwd"),
@@ -109,19 +115,34 @@ def test_deviation_stats_of_the_core_validate(n: int) -> None:
     d = np.random.default_rng(0).normal(0.0, 0.4, n)
     stats = json.loads(json.dumps(deviation_stats(d, tolerance_mm=0.5).to_dict()))
     rep = _example()
-    rep["deviation"]["stats"] = stats
+    rep["deviation"]["statistics"] = {k: v for k, v in stats.items() if k != "histogram"}
+    rep["deviation"]["histogram"] = stats["histogram"]
     rep["deviation"]["per_patch"] = {"hub": stats}
     validate_report(rep)
     assert stats["count"] == n and sum(stats["histogram"]["counts"]) <= n
 
 
 @pytest.mark.slow
-def test_real_report_validates(tmp_path: Path, propeller_scans: list[Path]) -> None:
+def test_real_report_validates(direct_reference: Any) -> None:
     """The report stage's output on simulated propeller scans (recon_core directly)."""
-    from .test_runner import direct_run, implemented_stages
+    from .test_runner import implemented_stages
 
     if "report" not in implemented_stages():
         pytest.xfail("recon_core.pipeline has no report stage yet (implemented: "
                      + ", ".join(implemented_stages()) + ")")
-    out = direct_run(propeller_scans, {"object": {"kind": "propeller"}}, tmp_path / "ws")
-    validate_report(json.loads((out / "report.json").read_text()))
+    out = direct_reference({"object": {"kind": "propeller"}})
+    text = (out / "report.json").read_text()
+    validate_report(json.loads(text))
+    try:
+        strict_json(text)
+    except ValueError as e:  # measured: chord_mm NaN at r/R 0.95 of the simulated propeller
+        pytest.xfail(f"{e}; recon_core/pipeline/report.py should write null for undefined "
+                     "section values")
+
+
+def strict_json(text: str) -> Any:
+    """Parse as RFC 8259 JSON: NaN and Infinity are not JSON (browsers refuse them)."""
+    def refuse(name: str) -> Any:
+        raise ValueError(f"report.json contains {name}, which is not JSON (write null)")
+
+    return json.loads(text, parse_constant=refuse)

@@ -14,7 +14,6 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-import numpy as np
 import pytest
 from sqlalchemy import func, select
 
@@ -31,13 +30,6 @@ pytestmark = [pytest.mark.service, pytest.mark.slow]
 REDIS_START = ["redis-server", "--daemonize", "yes", "--bind", "127.0.0.1", "-::1", "--port",
                "6379", "--save", "", "--appendonly", "no", "--dir", "/var/lib/redis",
                "--logfile", "/var/log/redis/ci.log"]
-
-
-def xyz_bytes(n: int, seed: int) -> bytes:
-    """A text point cloud (x y z per line, millimetres): slow enough to read (~2 s/M)."""
-    rng = np.random.default_rng(seed)
-    p = rng.normal(scale=200.0, size=(n, 3))
-    return "\n".join(f"{a:.4f} {b:.4f} {c:.4f}" for a, b, c in p).encode() + b"\n"
 
 
 def _prod(request: Any, s3: bool = False) -> dict[str, Any]:
@@ -63,20 +55,23 @@ def _wait(cond: Any, timeout: float, what: str, st: Stack | None = None) -> Any:
     raise AssertionError(f"timed out waiting for {what}\n{st.logs_tail() if st else ''}")
 
 
-def test_worker_sigkill_mid_stage(tmp_path: Path, request: Any, big_xyz: bytes) -> None:
-    until = implemented_stages()[-1]
+def test_worker_sigkill_mid_stage(tmp_path: Path, request: Any,
+                                  propeller_scans: list[Path]) -> None:
+    """SIGKILL the worker while it meshes (Poisson, seconds): after a new worker starts,
+    the job finishes, every step ran to completion once, every artifact exists once."""
+    if "mesh" not in implemented_stages():
+        pytest.xfail("needs the mesh stage; implemented: " + ", ".join(implemented_stages()))
     with Stack(tmp_path, "production", **_prod(request)) as st:
         c, key = st.client, st.key
-        files = [big_xyz, big_xyz + b"0 0 0\n"]
-        ups = [upload(c, key, d, f"station{k}.xyz", chunk=8 << 20) for k, d in enumerate(files)]
+        ups = [upload(c, key, f.read_bytes(), f.name, chunk=64 << 10) for f in propeller_scans]
         st.wait_workers_ready()
         jid = c.post("/v1/jobs", headers=auth(key), json={
             "inputs": [{"upload_id": u["id"]} for u in ups],
-            "params": {"until": until}}).json()["id"]
-        victim = _wait(lambda: next((s for s in _steps(st, jid) if s.kind == "unit"
-                                     and s.status == "running"), None), 120,
-                       "a running unit", st)
-        time.sleep(0.4)  # in the middle of reading two million points (~2.5 s)
+            "params": {"until": "mesh"}}).json()["id"]
+        victim = _wait(lambda: next((s for s in _steps(st, jid) if s.stage == "mesh"
+                                     and s.status == "running"), None), 240,
+                       "the mesh stage to run", st)
+        time.sleep(1.5)  # in the middle of the Poisson reconstruction
         st.workers[0].kill()  # SIGKILL, main process and pool child
         st.workers[0].p.wait(10)
         row = next(s for s in _steps(st, jid) if s.id == victim.id)
@@ -92,16 +87,18 @@ def test_worker_sigkill_mid_stage(tmp_path: Path, request: Any, big_xyz: bytes) 
         # one copy of everything: one step per unit, unique artifacts, no partial files
         ident = Counter((s.stage, s.phase, s.kind, s.unit) for s in steps)
         assert max(ident.values()) == 1
+        names = [a["name"] for a in j["artifacts"]]
+        assert len(names) == len(set(names)) and {"merged.ply", "mesh.ply"} <= set(names)
         with session_scope(str(st.settings.database_url)) as s:
-            names = list(s.scalars(select(Artifact.name).where(Artifact.job_id == jid)))
-        assert len(names) == len(set(names))
+            assert s.scalar(select(func.count()).select_from(Artifact).where(
+                Artifact.job_id == jid)) == len(names)
         keys = [o.key for o in get_storage(st.settings).list(f"jobs/{jid}")]
         assert len(keys) == len(set(keys))
         root = Path(str(st.settings.storage_root)) / "jobs" / jid
         leftovers = [p for p in root.rglob("*") if p.name.startswith(".") or ".part" in p.name]
         assert leftovers == []
-        views = (root / "work/ingest/views.json").read_text()
-        assert '"n_points": 2000000' in views and '"n_points": 2000001' in views
+        for a in j["artifacts"]:
+            assert (root / a["name"]).stat().st_size == a["size"]
 
 
 def _redis_restart() -> None:
@@ -193,21 +190,27 @@ def test_hundred_concurrent_jobs(tmp_path: Path, request: Any) -> None:
         assert len(by_worker) == 2, by_worker  # both workers took a share
 
 
-def test_one_job_spreads_over_two_workers(tmp_path: Path, request: Any) -> None:
-    until = implemented_stages()[-1]
+def test_one_job_spreads_over_two_workers(tmp_path: Path, request: Any,
+                                          propeller_scans: list[Path]) -> None:
+    """Two worker processes sharing broker, database and an S3 server: the per-view and
+    per-pair units of one job run on both."""
+    stages = implemented_stages()
+    until = "filter" if "filter" in stages else stages[-1]
     with Stack(tmp_path, "production", workers=2, **_prod(request, s3=True)) as st:
         c, key = st.client, st.key
-        files = [xyz_bytes(250_000, seed=k) for k in range(6)]
-        ups = [upload(c, key, d, f"v{k}.xyz", chunk=1 << 20) for k, d in enumerate(files)]
+        ups = [upload(c, key, f.read_bytes(), f.name, chunk=64 << 10) for f in propeller_scans]
         st.wait_workers_ready()
         jid = c.post("/v1/jobs", headers=auth(key), json={
             "inputs": [{"upload_id": u["id"]} for u in ups],
             "params": {"until": until}}).json()["id"]
         j = wait_job(c, key, jid, timeout=300)
         assert j["status"] == "succeeded", (j, st.logs_tail())
-        units = [s for s in _steps(st, jid) if s.kind == "unit" and s.stage == "ingest"]
-        assert len(units) == 6
+        units = [s for s in _steps(st, jid) if s.kind == "unit"]
+        assert len([s for s in units if s.stage == "ingest"]) == 5
         nodes = Counter(s.worker.split("@")[0] for s in units if s.worker)
         assert set(nodes) == {"w0", "w1"}, nodes
+        by_stage = {stage: {s.worker.split("@")[0] for s in units if s.stage == stage}
+                    for stage in {s.stage for s in units}}
+        assert any(len(v) == 2 for v in by_stage.values()), by_stage
         keys = [o.key for o in get_storage(st.settings).list(f"jobs/{jid}")]
-        assert sum(k.endswith(".npz") and "/work/ingest/" in k for k in keys) == 6
+        assert sum(k.endswith(".npz") and "/work/ingest/" in k for k in keys) == 5

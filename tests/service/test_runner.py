@@ -4,6 +4,7 @@ step by step, as workers would run them, over local storage and over S3."""
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -61,12 +62,18 @@ def direct_run(files: list[Path], params: dict[str, Any], out: Path) -> Path:
     ws = Workspace(out)
     for f in files:
         ws.add_input(f.name, f, copy=True)
-    for stage in STAGES[:STAGES.index(p.until) + 1]:
-        run_stage(ws, stage, p)
+    # as `hullscan run` and the workers do: library warnings are not errors here (the
+    # suite's filterwarnings=error would turn e.g. a matplotlib legend notice into one)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for stage in STAGES[:STAGES.index(p.until) + 1]:
+            run_stage(ws, stage, p)
     return out
 
 
 def compare_ingest(service_root: Path, direct_root: Path) -> None:
+    """The views read, and (if the job registered them) the poses, are recon_core's own:
+    both stages are deterministic, so equal to the last bit."""
     a = json.loads((service_root / "work/ingest/views.json").read_text())
     b = json.loads((direct_root / "work/ingest/views.json").read_text())
     assert a == b and len(a) == 5
@@ -74,11 +81,29 @@ def compare_ingest(service_root: Path, direct_root: Path) -> None:
         x = np.load(service_root / e["file"])
         y = np.load(direct_root / e["file"])
         np.testing.assert_array_equal(x["points"], y["points"])
+    reg = "work/register/registration.json"
+    if (service_root / reg).exists() and (direct_root / reg).exists():
+        ra = json.loads((service_root / reg).read_text())
+        rb = json.loads((direct_root / reg).read_text())
+        np.testing.assert_allclose([v["T_world_view"] for v in ra["views"]],
+                                   [v["T_world_view"] for v in rb["views"]], rtol=0, atol=1e-9)
+        assert [p["used"] for p in ra["pairs"]] == [p["used"] for p in rb["pairs"]]
+
+
+RUNNER_UNTIL = "filter"
+"""The in-process runner tests stop after ``filter``: per-view and per-pair phases,
+a unit-less phase, a merge; the later stages run in the end-to-end tests."""
+
+
+def runner_until() -> str:
+    stages = implemented_stages()
+    return RUNNER_UNTIL if RUNNER_UNTIL in stages else stages[-1]
 
 
 @pytest.mark.parametrize("backend", ["local", "s3"])
 def test_runner_matches_a_direct_run(backend: str, tmp_path: Path, request: Any,
-                                     propeller_scans: list[Path]) -> None:
+                                     propeller_scans: list[Path],
+                                     direct_reference: Any) -> None:
     from fastapi.testclient import TestClient
 
     from api.main import create_app
@@ -90,7 +115,7 @@ def test_runner_matches_a_direct_run(backend: str, tmp_path: Path, request: Any,
             s3_access_key_id="t", s3_secret_access_key="t")
     else:
         st = make_settings(tmp_path)
-    until = implemented_stages()[-1]
+    until = runner_until()
     params = {"until": until}
     with TestClient(create_app(st)) as c:
         key = create_key("acme", settings=st)
@@ -103,13 +128,14 @@ def test_runner_matches_a_direct_run(backend: str, tmp_path: Path, request: Any,
     assert ("ingest", "unit") in ran and ran.count(("ingest", "unit")) == 5
     assert j["progress"] == 1.0
     stages = {s["name"]: s for s in j["stages"]}
+    done = implemented_stages()[:implemented_stages().index(until) + 1]
     assert all(stages[s]["status"] == "succeeded" and stages[s]["seconds"] is not None
-               for s in implemented_stages())
+               for s in done)
     with session_scope(str(st.database_url)) as s:
         assert {st_.name for st_ in s.scalars(select(StageRun).where(
-            StageRun.status == "succeeded"))} == set(implemented_stages())
+            StageRun.status == "succeeded"))} == set(done)
     # the workspace the service built equals the one recon_core builds directly
-    direct = direct_run(propeller_scans, params, tmp_path / "direct")
+    direct = direct_reference(params)
     if backend == "local":
         root = Path(str(st.storage_root)) / "jobs" / jid
     else:
@@ -120,7 +146,7 @@ def test_runner_matches_a_direct_run(backend: str, tmp_path: Path, request: Any,
             dst.parent.mkdir(parents=True, exist_ok=True)
             storage.get_file(o.key, dst)
     compare_ingest(root, direct)
-    for stage in implemented_stages():
+    for stage in done:
         assert (root / f"work/{stage}/DONE.json").exists()
 
 
