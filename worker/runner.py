@@ -176,6 +176,8 @@ def _on_error(settings: Settings, claim: tx.Claim, worker: str, e: BaseException
         code, msg = "internal_error", f"{claim.stage}: {type(e).__name__}: {e}"
     else:  # KeyboardInterrupt, SystemExit: let the lease expire, someone else retries
         raise e
+    log.info("job %s failed in %s %s %s: %s: %s", claim.job_id, claim.stage, claim.kind,
+             claim.unit, code, msg)
     with session_scope(url, write=True) as s:
         tx.fail_step(s, claim.step_id, worker, code, msg)
         hooks = pending_for_job(s, claim.job_id)
