@@ -273,7 +273,13 @@ def _processing(report: Mapping[str, Any]) -> str:
             out.append(_table(keys, [[v.get(k) for k in keys] for v in per]))
         merged = filt.get("merged")
         if isinstance(merged, Mapping):
-            out.append(_kv({f"merged: {k}": v for k, v in merged.items()}))
+            out.append(_kv({f"merged: {k}": v for k, v in merged.items()
+                            if not isinstance(v, (dict, list))}))
+            steps = [x for x in merged.get("steps") or [] if isinstance(x, Mapping)]
+            if steps:
+                out.append(_table(("merged cloud step", "points in", "removed", "s"), [
+                    (x.get("name"), x.get("n_in"), x.get("n_removed"), x.get("seconds"))
+                    for x in steps]))
     mesh = report.get("mesh")
     if isinstance(mesh, Mapping):
         out += ["<h2>Mesh</h2>", _kv({k: v for k, v in mesh.items()

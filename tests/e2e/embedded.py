@@ -18,7 +18,9 @@ import httpx
 from services.settings import Settings
 
 REPO = Path(__file__).resolve().parents[2]
-FAST = {"HULLSCAN_LEASE_S": "8", "HULLSCAN_HEARTBEAT_S": "1",
+# A long lease: Open3D's Poisson reconstruction holds the GIL for tens of seconds on a
+# real scan, so the worker's heartbeat thread cannot extend a short lease meanwhile.
+FAST = {"HULLSCAN_LEASE_S": "180", "HULLSCAN_HEARTBEAT_S": "1",
         "HULLSCAN_RECONCILE_INTERVAL_S": "1", "HULLSCAN_PROGRESS_INTERVAL_S": "0.2"}
 
 

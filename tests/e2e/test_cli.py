@@ -215,8 +215,11 @@ def _local_run(scans: list[Path], out: Path, params: dict, unit: str | None) -> 
     args = ["run", *map(str, scans), "--out", str(out), "--params", str(pfile)]
     if unit:
         args += ["--unit", unit]
-    r = runner.invoke(app, args)
-    assert r.exit_code == 0, (r.output, repr(r.exception))
+    # the command as a user runs it, in its own process (pytest's warnings-as-errors stay here)
+    r = subprocess.run([sys.executable, "-m", "hullscan.cli", *args], cwd=str(REPO),
+                       capture_output=True, text=True, timeout=1500)
+    assert r.returncode == 0, (r.stdout[-2000:], r.stderr[-3000:])
+    assert "done in" in r.stdout and str(out / "report.json") in r.stdout
     return {p.relative_to(out).as_posix() for p in list_artifact_files(out)}
 
 
@@ -236,6 +239,7 @@ INCOMPLETE = [s for s in ("ingest", "register", "filter", "mesh", "fit", "deviat
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1800)
 @pytest.mark.xfail(bool(INCOMPLETE), strict=False,
                    reason=f"pipeline stages not implemented yet: {INCOMPLETE} "
                           "(hullscan run runs every stage, so it stops at the first missing one)")
@@ -245,14 +249,20 @@ def test_run_writes_the_same_artifacts_as_a_job(sample: str, svc: EmbeddedServic
                                                 ) -> None:
     if sample == "bunny":
         data = request.getfixturevalue("shared_data") / "stanford_bunny_scans" / "data"
-        scans, unit, params = sorted(data.glob("*.ply")), "m", {"object": {"kind": "generic"}}
+        scans, unit = sorted(data.glob("*.ply")), "m"
+        # Poisson at depth 8 (default up to 10: 1.4 M triangles, 80 s): same stages and files
+        params = {"object": {"kind": "generic"}, "meshing": {"depth_max": 8}}
     else:
         from hullscan.samples import simulate_sample
 
         scans = [p for p in simulate_sample("hull", tmp_path / "hull", n_views=5,
                                             points_per_view=10_000, seed=3) if p.suffix == ".ply"]
         unit, params = None, {"object": {"kind": "hull"}}
-    local = _local_run(scans, tmp_path / "local", params, unit)
-    remote = _service_run(svc, scans, params, unit)
+    import concurrent.futures
+
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:  # the job runs in the worker process
+        remote_f = pool.submit(_service_run, svc, scans, params, unit)
+        local = _local_run(scans, tmp_path / "local", params, unit)
+        remote = remote_f.result()
     assert local == remote
     assert FULL <= local, sorted(local)
