@@ -71,6 +71,7 @@ def celery_config(settings: Settings) -> dict[str, Any]:
         "task_publish_retry_policy": {"max_retries": 2, "interval_start": 0.2,
                                       "interval_step": 0.5, "interval_max": 1.0},
         "worker_hijack_root_logger": False,
+        "worker_proc_alive_timeout": 60.0,
         "worker_send_task_events": False,
         "broker_pool_limit": 20,
     }

@@ -102,6 +102,8 @@ class Settings(BaseSettings):
                                                "default: yes embedded, no production")
 
     run_migrations: bool = Field(True, description="apply Alembic migrations at start")
+    worker_preload: bool = Field(True, description="import the geometry stack in the "
+                                 "worker's main process before its pool forks")
     reconcile_in_api: bool = Field(False, description="also run the reconciler in the API")
 
     @model_validator(mode="after")

@@ -25,13 +25,30 @@ app = Celery("hullscan")
 app.conf.update(celery_config(settings))
 
 
+PRELOAD = ("recon_core.pipeline.implementations", "open3d", "OCP.STEPControl",
+           "OCP.IGESControl", "OCP.BRepBuilderAPI", "matplotlib.pyplot", "scipy.spatial")
+"""Imported once in the main process before the pool forks (~5 s), so no child pays it
+in the middle of a job."""
+
+
 @worker_init.connect
-def _migrate(**_: object) -> None:
+def _start(**_: object) -> None:
     if settings.run_migrations:
         migrate(str(settings.database_url))
     from .sync import prune_cache
 
     prune_cache(settings)
+    if settings.worker_preload:
+        import importlib
+
+        import matplotlib
+
+        matplotlib.use("Agg")
+        for name in PRELOAD:
+            try:
+                importlib.import_module(name)
+            except ImportError as e:  # a partial install: the stage that needs it will say
+                log.warning("preload of %s failed: %s", name, e)
 
 
 class ReconcilerStep(bootsteps.StartStopStep):
