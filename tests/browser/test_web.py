@@ -52,15 +52,21 @@ def canvas_pixels(page: Any) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=float)
 
 
-def assert_rendered_and_coloured(page: Any) -> None:
+def assert_rendered_and_coloured(page: Any, both_signs: bool = True) -> None:
+    """The canvas is not blank and shows the deviation colours (red and blue where the
+    data has both signs in view; for a real job, at least one of them)."""
     page.wait_for_selector("#viewer[data-state=ready]", timeout=TIMEOUT_MS)
     px = canvas_pixels(page)
     assert px.std() > 10.0, "the 3-D view is blank"
     r, g, b = px[..., 0], px[..., 1], px[..., 2]
     red = np.mean((r > b + 40) & (r > g + 20))
     blue = np.mean((b > r + 40) & (b > g + 5))
-    assert red > 0.005 and blue > 0.005, (red, blue)
-    assert int(page.get_attribute("#viewer", "data-coloured")) > 0
+    if both_signs:
+        assert red > 0.005 and blue > 0.005, (red, blue)
+    else:
+        assert red + blue > 0.01, (red, blue)
+    n = int(page.get_attribute("#viewer", "data-vertices"))
+    assert int(page.get_attribute("#viewer", "data-coloured")) >= 0.9 * n
 
 
 # ----------------------------------------------------------------------- fixtures' data
@@ -243,7 +249,7 @@ def test_upload_through_the_page(page: Any, svc: EmbeddedService, tmp_path: Path
     page.wait_for_function("() => { const i = document.querySelector("
                            "'#pictures img[data-name=\"deviation.png\"]');"
                            " return i && i.complete && i.naturalWidth > 0; }", timeout=TIMEOUT_MS)
-    assert_rendered_and_coloured(page)
+    assert_rendered_and_coloured(page, both_signs=False)
     with page.expect_download() as dl:
         page.click("button.dl[data-name='surface.step']")
     out = tmp_path / "job.step"
