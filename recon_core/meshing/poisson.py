@@ -160,11 +160,14 @@ def poisson_reconstruct(
     max_depth: int = 11,
     memory_limit_bytes: float | None = None,
     memory_fraction: float = 0.5,
-    n_threads: int = -1,
+    n_threads: int = 1,
 ) -> PoissonResult:
     """Screened Poisson, then density and distance trimming (module docstring).
 
-    ``normals`` must be oriented consistently (outwards, or towards the scanners)."""
+    ``normals`` must be oriented consistently (outwards, or towards the scanners).
+    ``n_threads`` defaults to 1: Kazhdan's multi-threaded solver inside Open3D segfaults
+    at random (isl-org/Open3D#6828, mkazhdan/PoissonRecon#298; seen here in the test
+    suite), and a crashed worker is worse than a slower mesh."""
     pts = check_points(points, min_points=10)
     nrm = check_normals(normals, pts.shape[0])
     if not 0 <= density_quantile < 1:
