@@ -73,7 +73,7 @@ def test_keys_create_list_revoke(tmp_path: Path, cli_env: dict[str, str]) -> Non
 
 def test_submit_status_wait_download(svc: EmbeddedService, scans: list[Path], tmp_path: Path,
                                      cli_env: dict[str, str]) -> None:
-    stage = fast_until()
+    stage = "ingest"  # the commands are under test here, not the stages
     env = {"HULLSCAN_URL": svc.url, "HULLSCAN_API_KEY": svc.key}
     r = runner.invoke(app, ["submit", *map(str, scans), "--kind", "propeller", "--until", stage],
                       env=env)
@@ -107,7 +107,7 @@ def test_submit_wait_out(svc: EmbeddedService, scans: list[Path], tmp_path: Path
                          cli_env: dict[str, str]) -> None:
     env = {"HULLSCAN_URL": svc.url, "HULLSCAN_API_KEY": svc.key}
     out = tmp_path / "results"
-    r = runner.invoke(app, ["submit", *map(str, scans[:2]), "--until", fast_until(),
+    r = runner.invoke(app, ["submit", *map(str, scans), "--until", fast_until(),
                             "--wait", "--out", str(out)], env=env)
     assert r.exit_code == 0, r.output
     job_id = r.stdout.splitlines()[0].strip()
@@ -256,7 +256,7 @@ def test_run_writes_the_same_artifacts_as_a_job(sample: str, svc: EmbeddedServic
         from hullscan.samples import simulate_sample
 
         scans = [p for p in simulate_sample("hull", tmp_path / "hull", n_views=5,
-                                            points_per_view=10_000, seed=3) if p.suffix == ".ply"]
+                                            points_per_view=6_000, seed=3) if p.suffix == ".ply"]
         unit, params = None, {"object": {"kind": "hull"}}
     import concurrent.futures
 

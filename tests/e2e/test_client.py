@@ -144,7 +144,7 @@ def test_upload_rejects_bad_input(svc: EmbeddedService, tmp_path: Path) -> None:
 
 
 def test_submit_wait_idempotent(svc: EmbeddedService, scans: list[Path], tmp_path: Path) -> None:
-    until = fast_until()
+    until = fast_until("register")  # two real stages: stage and progress events of both
     stages = implemented_stages()[:implemented_stages().index(until) + 1]
     params = {"object": {"kind": "propeller"}, "until": until}
     rec = Recorder(fail={("POST", 11): "after"})  # 5 x (create, complete), then the job
