@@ -54,12 +54,14 @@ def _numbers(obj: Any, path: str = "") -> dict[str, Any]:
 
 
 # Stages whose results recon_core reproduces exactly run to run (seeded); from meshing on
-# Open3D's multithreaded Poisson makes two direct runs differ slightly (measured on these
-# scans: mesh vertices +-0.04 %, deviation mean +-0.003 mm, histogram bins +-3 points; the
-# mesh repair diagnostics, counts of the few defects Poisson leaves, vary by half or more:
-# they are only checked to be counts).
+# Open3D's multithreaded Poisson makes two direct runs differ slightly. Measured on these
+# scans between direct runs: mesh vertices +-0.04 %, deviation mean +-0.003 mm, histogram
+# bins +-3 points, projections that did not converge +-6 %; the mesh repair diagnostics
+# (counts of the few defects Poisson leaves) by half or more, so they are only checked to
+# be counts.
 EXACT_SECTIONS = {"inputs", "parameters", "registration", "filtering", "object_kind", "object"}
 NOISY_COUNTS = (".mesh.repair.", ".mesh.n_components_removed")
+DIAGNOSTIC_COUNTS = ("unconverged_count", "outside_count", "n_removed")
 
 
 def compare_reports(rep: dict[str, Any], ref: dict[str, Any]) -> None:
@@ -78,7 +80,8 @@ def compare_reports(rep: dict[str, Any], ref: dict[str, Any]) -> None:
         elif exact:
             assert x == pytest.approx(y, rel=1e-9, abs=1e-12, nan_ok=True), k
         elif isinstance(x, int) and isinstance(y, int):
-            assert abs(x - y) <= max(3, 0.02 * max(abs(x), abs(y))), (k, x, y)
+            share = 0.15 if any(d in k for d in DIAGNOSTIC_COUNTS) else 0.02
+            assert abs(x - y) <= max(3, share * max(abs(x), abs(y))), (k, x, y)
         else:
             assert x == pytest.approx(y, rel=0.02, abs=0.05, nan_ok=True), (k, x, y)
 

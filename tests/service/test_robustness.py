@@ -195,7 +195,7 @@ def test_one_job_spreads_over_two_workers(tmp_path: Path, request: Any,
     """Two worker processes sharing broker, database and an S3 server: the per-view and
     per-pair units of one job run on both."""
     stages = implemented_stages()
-    until = "filter" if "filter" in stages else stages[-1]
+    until = "register" if "register" in stages else stages[-1]  # per-view + per-pair units
     with Stack(tmp_path, "production", workers=2, **_prod(request, s3=True)) as st:
         c, key = st.client, st.key
         ups = [upload(c, key, f.read_bytes(), f.name, chunk=64 << 10) for f in propeller_scans]

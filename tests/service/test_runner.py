@@ -90,9 +90,9 @@ def compare_ingest(service_root: Path, direct_root: Path) -> None:
         assert [p["used"] for p in ra["pairs"]] == [p["used"] for p in rb["pairs"]]
 
 
-RUNNER_UNTIL = "filter"
-"""The in-process runner tests stop after ``filter``: per-view and per-pair phases,
-a unit-less phase, a merge; the later stages run in the end-to-end tests."""
+RUNNER_UNTIL = "register"
+"""The in-process runner tests stop after ``register``: a unit-less phase, a per-view
+phase and a per-pair phase; the later stages run in the end-to-end tests."""
 
 
 def runner_until() -> str:
