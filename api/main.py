@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import logging
 from collections.abc import AsyncIterator
 
@@ -16,7 +17,7 @@ from services.storage import get_storage
 
 from . import errors
 from .metrics import Metrics, MetricsMiddleware
-from .routes import artifacts, events, jobs, meta, uploads, web
+from .routes import artifacts, events, jobs, meta, uploads
 
 log = logging.getLogger("hullscan.api")
 
@@ -52,7 +53,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     errors.install(app)
     for r in (uploads.router, jobs.router, artifacts.router, events.router, meta.router):
         app.include_router(r)
-    app.include_router(web.router)  # the web page at / and its /static assets
+    if importlib.util.find_spec("api.routes.web") is not None:  # the web page, if built in
+        from .routes import web
+
+        app.include_router(web.router)  # the web page at / and its /static assets
     metrics = Metrics(settings)
     app.state.metrics = metrics
 
