@@ -100,6 +100,7 @@ def runner_until() -> str:
     return RUNNER_UNTIL if RUNNER_UNTIL in stages else stages[-1]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("backend", ["local", "s3"])
 def test_runner_matches_a_direct_run(backend: str, tmp_path: Path, request: Any,
                                      propeller_scans: list[Path],
@@ -214,6 +215,7 @@ def test_transient_classification() -> None:
     assert not is_transient(ValueError("x"))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("backend", ["local", "s3"])
 def test_restart_resets_the_stage_in_storage(backend: str, tmp_path: Path, request: Any,
                                              propeller_scans: list[Path]) -> None:
