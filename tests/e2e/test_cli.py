@@ -103,6 +103,7 @@ def test_submit_status_wait_download(svc: EmbeddedService, scans: list[Path], tm
     assert r.exit_code == 2 and "no such file" in r.output
 
 
+@pytest.mark.slow
 def test_submit_wait_out(svc: EmbeddedService, scans: list[Path], tmp_path: Path,
                          cli_env: dict[str, str]) -> None:
     env = {"HULLSCAN_URL": svc.url, "HULLSCAN_API_KEY": svc.key}

@@ -143,6 +143,7 @@ def test_upload_rejects_bad_input(svc: EmbeddedService, tmp_path: Path) -> None:
     assert e2.value.status == 401
 
 
+@pytest.mark.slow
 def test_submit_wait_idempotent(svc: EmbeddedService, scans: list[Path], tmp_path: Path) -> None:
     until = fast_until("register")  # two real stages: stage and progress events of both
     stages = implemented_stages()[:implemented_stages().index(until) + 1]
