@@ -3,21 +3,32 @@
 Writes 1 M and 5 M point binary little-endian PLYs (x y z nx ny nz float32, the
 common scanner layout; plus a float64 variant at 1 M) to a temp dir, then times, in
 the same process and interleaved per repeat (the machine is shared: interleaving
-spreads the noise evenly), the median of 5 runs of:
+spreads the noise evenly), the median of ``REPEATS`` runs of:
 
 - ``fromfile``: ``numpy.fromfile`` of the vertex bytes with the structured dtype,
   the baseline (ratio = fromfile time / method time; 1.0 = as fast as fromfile);
-- ``fromfile+astype``: fromfile then one ``astype(float64)`` of the (N, 6) block,
-  the floor for any reader that must return float64;
-- ``read_scan``: ours (View with float64 points and normals, finite check);
+- ``write_floor``: no reading at all, only allocating the reader's outputs (two
+  (N, 3) float64) and writing every byte once (``fill``): the best ratio any reader
+  returning that contract can reach here;
+- ``fromfile+astype``: fromfile then one ``astype(float64)`` of the (N, 6) block;
+- ``read_scan``: ours (View with float64 points and normals, finite check), with the
+  default ``ply_vertex.CONVERT_THREADS`` and with 1 thread; ``read_scan m->mm``
+  with the unit scale;
 - ``open3d``: ``open3d.io.read_point_cloud`` plus ``np.asarray`` of points/normals.
 
-Run: ``.venv/bin/python bench/bench_io.py``; writes ``bench/results/io.json``.
+Each method is timed by wall clock (the bar) and by process CPU time (user + system
+of all threads: what the method costs, nearly free of the preemption a loaded
+machine adds to the wall clock). The machine load (load average, share of idle CPU
+during the run) is recorded with the figures.
+
+Run: ``.venv/bin/python bench/bench_io.py`` (``taskset -c 0,1`` to pin it); writes
+``bench/results/io.json``.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import platform
 import statistics
 import sys
@@ -30,9 +41,10 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from recon_core.io import read_scan  # noqa: E402
+from recon_core.io import ply_vertex, read_scan  # noqa: E402
 
-REPEATS = 5
+REPEATS = 9
+BAR = 0.5
 
 
 def write_ply(path: Path, n: int, dtype: str, seed: int = 0) -> int:
@@ -53,12 +65,38 @@ def write_ply(path: Path, n: int, dtype: str, seed: int = 0) -> int:
     return len(head)
 
 
-def timed(fn) -> float:
-    t0 = time.perf_counter()
+def cpu_ticks() -> tuple[int, int]:
+    """(idle, total) jiffies of the whole machine from /proc/stat (0, 0 elsewhere)."""
+    try:
+        with open("/proc/stat") as f:
+            vals = [int(x) for x in f.readline().split()[1:9]]
+    except OSError:
+        return 0, 0
+    return vals[3] + vals[4], sum(vals)
+
+
+def load() -> list[float]:
+    return [round(x, 2) for x in os.getloadavg()]
+
+
+def timed(fn) -> tuple[float, float]:
+    c0, t0 = time.process_time(), time.perf_counter()
     out = fn()
-    dt = time.perf_counter() - t0
+    t1, c1 = time.perf_counter(), time.process_time()
     del out
-    return dt
+    return t1 - t0, c1 - c0
+
+
+def with_threads(k: int, fn):
+    def run():
+        saved = ply_vertex.CONVERT_THREADS
+        ply_vertex.CONVERT_THREADS = k
+        try:
+            return fn()
+        finally:
+            ply_vertex.CONVERT_THREADS = saved
+
+    return run
 
 
 def bench_file(path: Path, n: int, offset: int, dtype: str, with_o3d: bool) -> dict:
@@ -68,16 +106,33 @@ def bench_file(path: Path, n: int, offset: int, dtype: str, with_o3d: bool) -> d
     def fromfile():
         return np.fromfile(path, dtype=rec, count=n, offset=offset)
 
+    def write_floor():
+        p, q = np.empty((n, 3)), np.empty((n, 3))
+        p.fill(1.0)
+        q.fill(1.0)
+        return p, q
+
     def fromfile_astype():
         a = np.fromfile(path, dtype=flat, count=n * 6, offset=offset).reshape(n, 6)
         return a.astype(np.float64)
 
-    def ours():
-        (v,) = read_scan(path)
-        assert len(v) == n and v.normals is not None
-        return v
+    def ours(unit=None):
+        def run():
+            (v,) = read_scan(path, unit=unit)
+            assert len(v) == n and v.normals is not None
+            return v
 
-    methods = {"fromfile": fromfile, "fromfile+astype": fromfile_astype, "read_scan": ours}
+        return run
+
+    methods = {
+        "fromfile": fromfile,
+        "write_floor": write_floor,
+        "fromfile+astype": fromfile_astype,
+        "read_scan": ours(),
+        "read_scan 1 thread": with_threads(1, ours()),
+    }
+    if n == 1_000_000 and dtype == "f4":
+        methods["read_scan m->mm"] = ours("m")
     if with_o3d:
         import open3d as o3d
 
@@ -88,20 +143,31 @@ def bench_file(path: Path, n: int, offset: int, dtype: str, with_o3d: bool) -> d
         methods["open3d"] = o3d_read
     for fn in methods.values():  # warm the page cache and the allocator
         timed(fn)
-    times: dict[str, list[float]] = {k: [] for k in methods}
+    wall: dict[str, list[float]] = {k: [] for k in methods}
+    cpu: dict[str, list[float]] = {k: [] for k in methods}
+    load0, ticks0 = load(), cpu_ticks()
     for _ in range(REPEATS):
         for k, fn in methods.items():
-            times[k].append(timed(fn))
-    med = {k: statistics.median(v) for k, v in times.items()}
-    base = med["fromfile"]
+            w, c = timed(fn)
+            wall[k].append(w)
+            cpu[k].append(c)
+    ticks1 = cpu_ticks()
+    idle = (ticks1[0] - ticks0[0]) / max(ticks1[1] - ticks0[1], 1)
+    med = {k: statistics.median(v) for k, v in wall.items()}
+    cmed = {k: statistics.median(v) for k, v in cpu.items()}
     return {
         "n_points": n,
         "dtype": dtype,
         "file_mb": round(path.stat().st_size / 1e6, 1),
+        "load_before": load0,
+        "load_after": load(),
+        "idle_share_during": round(idle, 3),
         "median_ms": {k: round(v * 1e3, 2) for k, v in med.items()},
-        "all_ms": {k: [round(x * 1e3, 2) for x in v] for k, v in times.items()},
-        "ratio_to_fromfile": {k: round(base / v, 3) for k, v in med.items()},
-        "ratio_to_astype_floor": round(med["fromfile+astype"] / med["read_scan"], 3),
+        "min_ms": {k: round(min(v) * 1e3, 2) for k, v in wall.items()},
+        "cpu_median_ms": {k: round(v * 1e3, 2) for k, v in cmed.items()},
+        "all_ms": {k: [round(x * 1e3, 2) for x in v] for k, v in wall.items()},
+        "ratio_to_fromfile": {k: round(med["fromfile"] / v, 3) for k, v in med.items()},
+        "cpu_ratio_to_fromfile": {k: round(cmed["fromfile"] / v, 3) for k, v in cmed.items()},
     }
 
 
@@ -119,19 +185,28 @@ def main() -> None:
             offset = write_ply(path, n, dtype)
             results.append(bench_file(path, n, offset, dtype, with_o3d))
             path.unlink()
-    print(f"{'points':>9} {'type':>4} {'method':>16} {'median ms':>10} {'vs fromfile':>12}")
+    print(
+        f"{'points':>9} {'type':>4} {'method':>18} {'median ms':>10} {'vs fromfile':>12}"
+        f" {'cpu ms':>8} {'cpu ratio':>10}"
+    )
     for r in results:
         for k, ms in r["median_ms"].items():
             print(
-                f"{r['n_points']:>9} {r['dtype']:>4} {k:>16} {ms:>10.2f} {r['ratio_to_fromfile'][k]:>12.3f}"
+                f"{r['n_points']:>9} {r['dtype']:>4} {k:>18} {ms:>10.2f} "
+                f"{r['ratio_to_fromfile'][k]:>12.3f} {r['cpu_median_ms'][k]:>8.2f} "
+                f"{r['cpu_ratio_to_fromfile'][k]:>10.3f}"
             )
         print(
-            f"{'':>9} {'':>4} {'read_scan / floor':>16} {'':>10} {r['ratio_to_astype_floor']:>12.3f}"
+            f"{'':>9} {'':>4} load {r['load_before']} -> {r['load_after']}, "
+            f"idle CPU share during the run {r['idle_share_during']:.0%}"
         )
     one_m = next(r for r in results if r["n_points"] == 1_000_000 and r["dtype"] == "f4")
-    bar_met = one_m["ratio_to_fromfile"]["read_scan"] >= 0.5
+    ratio = one_m["ratio_to_fromfile"]["read_scan"]
+    bar_met = ratio >= BAR
     print(
-        f"bar (read_scan >= 0.5 x fromfile at 1 M float32 points): {'met' if bar_met else 'NOT met'}"
+        f"bar (read_scan >= {BAR} x fromfile at 1 M float32 points): "
+        f"{'met' if bar_met else 'NOT met'} ({ratio:.3f}; write floor "
+        f"{one_m['ratio_to_fromfile']['write_floor']:.3f})"
     )
     out = {
         "bench": "io",
@@ -140,9 +215,15 @@ def main() -> None:
             "platform": platform.platform(),
             "python": platform.python_version(),
             "numpy": np.__version__,
+            "cpus": os.cpu_count(),
+            "affinity": sorted(os.sched_getaffinity(0))
+            if hasattr(os, "sched_getaffinity")
+            else None,
         },
         "repeats": REPEATS,
-        "bar": "read_scan ratio_to_fromfile >= 0.5 at 1 M points",
+        "convert_threads": ply_vertex.CONVERT_THREADS,
+        "chunk_records": ply_vertex.CHUNK_RECORDS,
+        "bar": f"read_scan ratio_to_fromfile >= {BAR} at 1 M points",
         "bar_met": bar_met,
         "results": results,
     }

@@ -1,9 +1,8 @@
 """PLY scans: ASCII and binary (little / big endian), with Stanford range grids.
 
-Binary vertex blocks are read by one cast from the memory-mapped file into a float64
-block (``numpy.ndarray`` over the map, no intermediate copy); when every vertex
-property has the same type the whole record is cast at once and points / normals are
-column views of that block. ASCII vertex blocks go through ``numpy.fromstring``.
+Binary vertex blocks are cast chunk by chunk from the memory-mapped file straight
+into the final float64 arrays (:mod:`.ply_vertex`). ASCII vertex blocks go through
+``numpy.fromstring``.
 
 Stanford range scans (``element range_grid`` of ``num_rows * num_cols`` lists, one
 per scanner pixel, row by row; an empty list is a pixel without return) give each
@@ -19,6 +18,7 @@ import numpy as np
 from ..types import View
 from ._common import assemble_view, fail
 from .ply_header import PlyElement, PlyFormatError, PlyHeader, parse_header, walk_binary_element
+from .ply_vertex import convert_vertices
 from .tokens import orbit
 
 NORMAL_NAMES = (("nx", "ny", "nz"), ("normal_x", "normal_y", "normal_z"))
@@ -133,80 +133,7 @@ def _read_binary(u8: np.ndarray, header: PlyHeader, vertex: PlyElement, roles: d
         raise PlyFormatError(
             f"{u8.size - offset} bytes after the last declared element: the header's counts are wrong"
         )
-    return _cast_vertices(u8, vertex, roles, vertex_offset, factor), grid_cells
-
-
-def _cast_vertices(
-    u8: np.ndarray, vertex: PlyElement, roles: dict, offset: int, factor: float
-) -> dict:
-    """Cast the vertex block to float64 straight from the mapped bytes.
-
-    Each output is written once, C-contiguous, by one cast from a strided view of
-    the file (the one ``astype(float64)`` that cannot be avoided; no intermediate
-    copy). We do not hand out column views of a shared (N, P) float64 block although
-    that cast is ~2x faster: strided points cost Open3D's ``Vector3dVector`` 6x more
-    (140 ms instead of 24 ms per 1 M points), paid by every later stage.
-    When every property has the same type, the finiteness check is one reduction
-    over the mapped (N, P) matrix.
-    """
-    n = vertex.count
-    rec = vertex.record_dtype()
-    names = [p.name for p in vertex.props]
-    types = {p.dtype for p in vertex.props}
-    out: dict = {}
-    homogeneous = len(types) == 1
-    if homogeneous:
-        (t,) = types
-        mat = np.ndarray(
-            (n, len(names)), dtype=t, buffer=u8, offset=offset, strides=(rec.itemsize, t.itemsize)
-        )
-
-        def trio(names3, scale):
-            idx = [names.index(c) for c in names3]
-            src = (
-                mat[:, idx[0] : idx[0] + 3]
-                if idx == list(range(idx[0], idx[0] + 3))
-                else mat[:, idx]
-            )
-            dst = np.empty((n, 3))
-            if scale == 1.0:
-                np.copyto(dst, src)
-            else:
-                np.multiply(src, scale, out=dst)
-            return dst
-
-        def column(name):
-            return mat[:, names.index(name)]
-    else:
-        arr = np.ndarray((n,), dtype=rec, buffer=u8, offset=offset)
-
-        def trio(names3, scale):
-            dst = np.empty((n, 3))
-            for j, c in enumerate(names3):
-                np.multiply(arr[c], scale, out=dst[:, j], casting="unsafe")
-            return dst
-
-        def column(name):
-            return arr[name]
-
-    out["points"] = trio(roles["points"], factor)
-    if "normals" in roles:
-        out["normals"] = trio(roles["normals"], 1.0)
-    if "intensity" in roles:
-        out["intensity"] = column(roles["intensity"]).astype(np.float64)
-    for key in ("row", "col"):
-        if key in roles:
-            out[key] = column(roles[key]).astype(np.int32)
-    out["extra"] = {}
-    for e in roles["extra"]:
-        c = column(e)
-        out["extra"][e] = c.astype(c.dtype.newbyteorder("="))
-    if homogeneous:
-        out["_finite"] = t.kind != "f" or bool(np.isfinite(np.add.reduce(mat, axis=None)))
-        del mat
-    else:
-        del arr
-    return out
+    return convert_vertices(u8, vertex, roles, vertex_offset, factor), grid_cells
 
 
 def _binary_grid(u8: np.ndarray, elem: PlyElement, starts: np.ndarray) -> np.ndarray:
