@@ -12,15 +12,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import FittingError
-from ..fitting import CylinderBase, fit_plane, skin_sections
-from ..params.fitting import FitParams
-from ..params.sections import SectionParams, SegmentationParams
-from ..sections import offsets_table, stations, waterlines
-from ..segmentation import detect_bulb, detect_hull_axes, split_hull
-from ..types import Mesh, ProgressFn, invert_rigid, report_progress, transform_points
-from .common import lsq_fit, transform_surface
-from .result import ModelResult, Patch
+from ...errors import FittingError
+from ...fitting import CylinderBase, fit_plane, skin_sections
+from ...params.fitting import FitParams
+from ...params.sections import SectionParams, SegmentationParams
+from ...sections import offsets_table, stations, waterlines
+from ...segmentation import detect_bulb, detect_hull_axes, split_hull
+from ...types import Mesh, ProgressFn, invert_rigid, report_progress, transform_points
+from ..common import lsq_fit, transform_surface
+from ..result import ModelResult, Patch
 
 SKIN_STATIONS = 41
 SECTION_POINTS = 150
