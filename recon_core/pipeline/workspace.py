@@ -97,8 +97,10 @@ class Workspace:
                 tmp_path.unlink()
 
     def write_json(self, rel: str | Path, obj: Any) -> Path:
+        """Strict JSON (non-finite floats become null: NaN is not JSON), atomically."""
+        text = json.dumps(_finite(obj), indent=2, default=_json_default, allow_nan=False)
         with self.atomic(rel) as tmp:
-            tmp.write_text(json.dumps(obj, indent=2, default=_json_default))
+            tmp.write_text(text)
         return self._abs(rel)
 
     def read_json(self, rel: str | Path) -> Any:
@@ -158,6 +160,23 @@ class Workspace:
             d = self.path(f"{WORK_DIR}/{s}")
             if d.exists():
                 shutil.rmtree(d)
+
+
+def _finite(o: Any) -> Any:
+    """``o`` with every non-finite float (NaN, ±inf) replaced by None, recursively."""
+    if isinstance(o, float):
+        return o if np.isfinite(o) else None
+    if isinstance(o, dict):
+        return {k: _finite(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_finite(v) for v in o]
+    if isinstance(o, np.ndarray):
+        return _finite(o.tolist())
+    if isinstance(o, np.generic):
+        return _finite(o.item())
+    if hasattr(o, "to_dict"):
+        return _finite(o.to_dict())
+    return o
 
 
 def _json_default(o: Any) -> Any:
