@@ -45,14 +45,12 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import open3d as o3d
 from scipy.spatial import cKDTree
 
 from ..errors import MeshingError, ParameterError, ResourceLimitError
 from ..filtering.report import check_normals, check_points
 from ..filtering.spacing import estimate_spacing
 from ..types import Mesh
-from ._o3d import mesh_arrays, o3d_cloud
 from .ops import submesh, vertex_normals
 
 #: peak-RSS model coefficients (bytes): constant, per input point, per 4^depth
@@ -160,14 +158,12 @@ def poisson_reconstruct(
     max_depth: int = 11,
     memory_limit_bytes: float | None = None,
     memory_fraction: float = 0.5,
-    n_threads: int = 1,
+    n_threads: int = -1,
 ) -> PoissonResult:
     """Screened Poisson, then density and distance trimming (module docstring).
 
     ``normals`` must be oriented consistently (outwards, or towards the scanners).
-    ``n_threads`` defaults to 1: Kazhdan's multi-threaded solver inside Open3D segfaults
-    at random (isl-org/Open3D#6828, mkazhdan/PoissonRecon#298; seen here in the test
-    suite), and a crashed worker is worse than a slower mesh."""
+    The solver runs in a child process (:func:`run_poisson`)."""
     pts = check_points(points, min_points=10)
     nrm = check_normals(normals, pts.shape[0])
     if not 0 <= density_quantile < 1:
@@ -187,11 +183,7 @@ def poisson_reconstruct(
     estimate = check_poisson_memory(depth, pts.shape[0], memory_limit_bytes, memory_fraction)
 
     t0 = time.perf_counter()
-    raw, dens = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(
-        o3d_cloud(pts, nrm), depth=int(depth), scale=float(scale), n_threads=int(n_threads)
-    )
-    V, F = mesh_arrays(raw)
-    density = np.asarray(dens, dtype=np.float64).copy()
+    V, F, density = run_poisson(pts, nrm, int(depth), float(scale), int(n_threads))
     t1 = time.perf_counter()
     if F.shape[0] == 0:
         raise MeshingError(f"Poisson at depth {depth} gave no triangles for {pts.shape[0]} points")
@@ -230,6 +222,43 @@ def poisson_reconstruct(
         seconds_poisson=t1 - t0,
         seconds_trim=time.perf_counter() - t1,
     )
+
+
+#: attempts of the solver: all threads, then (after a crash) one thread
+POISSON_ATTEMPTS = (-1, 1)
+
+
+def run_poisson(points: np.ndarray, normals: np.ndarray, depth: int, scale: float,
+                n_threads: int = -1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Open3D's screened Poisson in a child process: (vertices, triangles, density).
+
+    Two reasons to leave the process: Kazhdan's multi-threaded solver inside Open3D
+    segfaults at random (isl-org/Open3D#6828, mkazhdan/PoissonRecon#298; seen here in
+    the test suite), which must not take a service worker down with it; and the
+    binding holds the GIL for the whole solve (tens of seconds on a large cloud), which
+    would starve every other thread of the caller (a worker's lease heartbeat). A
+    crashed solve is retried on one thread; a second crash is a MeshingError.
+    """
+    import subprocess
+    import sys
+    import tempfile
+
+    attempts = (n_threads, 1) if n_threads != 1 else (1,)
+    with tempfile.TemporaryDirectory(prefix="hullscan-poisson-") as tmp:
+        src, dst = os.path.join(tmp, "in.npz"), os.path.join(tmp, "out.npz")
+        with open(src, "wb") as f:
+            np.savez(f, points=points, normals=normals)
+        errors = []
+        for threads in attempts:
+            cmd = [sys.executable, "-m", "recon_core.meshing._poisson_child", src, dst,
+                   str(depth), repr(scale), str(threads)]
+            proc = subprocess.run(cmd, capture_output=True, text=True, check=False)  # noqa: S603
+            if proc.returncode == 0 and os.path.exists(dst):
+                with np.load(dst) as z:
+                    return z["vertices"], z["triangles"], z["density"]
+            tail = proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else ""
+            errors.append(f"{threads} thread(s): exit code {proc.returncode} {tail}".strip())
+        raise MeshingError(f"the Poisson solver crashed at depth {depth}: {'; '.join(errors)}")
 
 
 def poisson_mesh(
