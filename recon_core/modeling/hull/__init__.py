@@ -1,11 +1,23 @@
-"""A hull: its frame, stations / waterlines / offsets, skinned sides, bulb and ends.
+"""A hull: its frame, stations / waterlines / offsets, and its surface as named patches.
 
-The traditional route (DESIGN §1): the mesh is cut at stations x = const (hull frame:
-x along the length, y to port, z up); each side's half-section, keel to sheer, is
-resampled and the sections are skinned into one surface per side (NURBS Book §10.3).
-Where the sections stop being simple (a bulbous bow, the ends of the hull), the
-points are fitted directly by least squares: the bulb on a base cylinder along the
-length, each end on its own best-fit plane.
+The traditional route (DESIGN §1, point → line → surface), in the hull frame (x along
+the length, y to port, z up; :func:`recon_core.segmentation.detect_hull_axes`):
+
+1. outputs for the shipyard: stations x = const, waterlines z = const and the offsets
+   table, cut from the mesh;
+2. regions fitted on their own: the user's (planes / boxes, each on its PCA plane) and
+   the bulbous bow (:func:`recon_core.segmentation.detect_bulb`; a tube along the
+   length, on a base cylinder);
+3. the deck lid: the large connected pieces of up-facing points above mid-depth, each
+   the graph z(x, y) (:mod:`.charts`); a separate patch, because the side's section
+   turns through a sharp corner onto it that a skinned surface would round;
+4. the sides, keel to deck edge, skinned through the stations that are simple and
+   refined on the scan points (:mod:`.sides`, :mod:`.sections`);
+5. everything else (the ends beyond the skinned stations: stem, forefoot, transom and
+   counter, skeg, rudder, sonar dome) as least-squares charts over the planes of the
+   hull frame (:mod:`.charts`).
+
+Every patch keeps the indices of the points it stands for (``Patch.point_index``).
 """
 
 from __future__ import annotations
@@ -13,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...errors import FittingError
-from ...fitting import CylinderBase, fit_plane, skin_sections
+from ...fitting import CylinderBase, fit_plane
 from ...params.fitting import FitParams
 from ...params.sections import SectionParams, SegmentationParams
 from ...sections import offsets_table, stations, waterlines
@@ -21,10 +33,18 @@ from ...segmentation import detect_bulb, detect_hull_axes, split_hull
 from ...types import Mesh, ProgressFn, invert_rigid, report_progress, transform_points
 from ..common import lsq_fit, transform_surface
 from ..result import ModelResult, Patch
+from .charts import FIT_ERRORS, fit_charts, fit_graph, voxel_components
+from .sections import DECK_NZ, SECTION_POINTS, consistent_stations, station_run
+from .sides import refine_on_points, side_runs, skin_side
 
-SKIN_STATIONS = 41
-SECTION_POINTS = 150
+__all__ = ["SECTION_POINTS", "consistent_stations", "model_hull", "station_run"]
+
+SKIN_STATIONS = 61
 END_MARGIN = 0.01  # of the length, kept off the hull's ends for the cuts
+MAX_FIT_POINTS = 60_000  # scan points per least-squares patch (a seeded sample)
+MIN_CHART_SHARE = 0.002  # of the cloud: smaller pieces get no chart of their own
+DECK_SHARE = 0.01  # of the cloud: an up-facing piece this large above mid-depth is deck
+CHART_NAMES = ("port", "starboard", "bottom", "top", "front", "back")
 
 
 def _positions(values, spacing, count, lo: float, hi: float) -> np.ndarray:
@@ -36,100 +56,73 @@ def _positions(values, spacing, count, lo: float, hi: float) -> np.ndarray:
     return np.linspace(lo + m, hi - m, count)
 
 
-def _resample(run: np.ndarray, n: int) -> np.ndarray:
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(run, axis=0), axis=1))])
-    t = np.linspace(0.0, s[-1], n)
-    return np.stack([np.interp(t, s, run[:, k]) for k in range(3)], axis=1)
+def _mesh_scale(mesh: Mesh) -> float:
+    """Median edge length of the mesh (mm): the scale of its smoothing."""
+    V, F = mesh.vertices, np.asarray(mesh.triangles)
+    e = np.linalg.norm(V[F[:, 1]] - V[F[:, 0]], axis=1)
+    return float(np.median(e))
 
 
-def half_section(section, side: int, centre_z_mm: float, n: int = SECTION_POINTS) -> np.ndarray | None:
-    """One side of a station (``side`` +1 port, -1 starboard), keel to deck, as n points.
+def _normals_h(points_h: np.ndarray, normals, mesh_h: Mesh, R: np.ndarray) -> np.ndarray:
+    """Unit outward normals in the hull frame: the given ones rotated, or PCA normals
+    turned to agree with the nearest mesh vertex's (area-weighted) normal."""
+    if normals is not None:
+        n = np.asarray(normals, dtype=np.float64) @ R
+        return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    from scipy.spatial import cKDTree
 
-    A scanned hull's mesh has holes (the flat of bottom seen at grazing angles, the
-    deck edge), so a station comes in pieces. All its points on that side are ordered
-    by their angle about the point (y = 0, z = ``centre_z_mm``) inside the section —
-    a ship section is star-shaped from there, from the keel (-90°) up the side to the
-    deck or sheer (+90°) — and resampled by arc length along that order; holes are
-    bridged by straight lines. None if the side has too few points.
-    """
-    pts = [p[side * p[:, 1] >= -1e-6] for p in section.polylines]
-    P = np.concatenate([p for p in pts if p.shape[0]] or [np.zeros((0, 3))])
-    if P.shape[0] < 8:
-        return None
-    ang = np.arctan2(P[:, 2] - centre_z_mm, side * P[:, 1])
-    P = P[np.argsort(ang, kind="stable")]
-    keep = np.concatenate([[True], np.linalg.norm(np.diff(P, axis=0), axis=1) > 1e-9])
-    P = P[keep]
-    return _resample(P, n) if P.shape[0] >= 4 else None
+    from ...filtering import estimate_normals
 
-
-def consistent_stations(runs: list[np.ndarray | None], tol: float = 0.05) -> np.ndarray:
-    """(K,) bool: the stations whose half-section agrees with its neighbours'.
-
-    A mesh hole at the turn of the bilge or the deck edge cuts a station's run short,
-    and the longest remaining piece is then another part of the section: skinning
-    through it would fold the surface. A run is kept when its length and its end
-    point lie within ``tol`` (of the median run length) of the running median of the
-    five nearest stations.
-    """
-    n = len(runs)
-    ok = np.array([r is not None for r in runs])
-    feats = np.full((n, 4), np.nan)
-    for i, r in enumerate(runs):
-        if r is not None:
-            feats[i] = [np.linalg.norm(np.diff(r, axis=0), axis=1).sum(), *r[-1]]
-    if ok.sum() < 3:
-        return ok
-    scale = float(np.nanmedian(feats[:, 0]))
-    keep = ok.copy()
-    for i in np.flatnonzero(ok):
-        lo, hi = max(0, i - 2), min(n, i + 3)
-        med = np.nanmedian(feats[lo:hi], axis=0)
-        if np.abs(feats[i, 0] - med[0]) > tol * scale or \
-                np.linalg.norm(feats[i, 2:] - med[2:]) > tol * scale:
-            keep[i] = False
-    return keep
+    n = estimate_normals(points_h)
+    V, F = mesh_h.vertices, np.asarray(mesh_h.triangles)
+    fn = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    vn = np.zeros_like(V)
+    for k in range(3):
+        np.add.at(vn, F[:, k], fn)
+    near = cKDTree(V).query(points_h)[1]
+    flip = np.einsum("ij,ij->i", n, vn[near]) < 0
+    n[flip] *= -1.0
+    return n
 
 
-def _longest_block(valid: np.ndarray, max_gap: int = 2) -> np.ndarray:
-    """Indices of the longest run of valid stations, bridging gaps of ``max_gap``."""
-    idx = np.flatnonzero(valid)
-    if idx.size == 0:
-        return idx
-    breaks = np.flatnonzero(np.diff(idx) > max_gap + 1)
-    blocks = np.split(idx, breaks + 1)
-    return max(blocks, key=len)
+def _bow_sign(bulb, sp: SegmentationParams, P: np.ndarray, length: float) -> int:
+    """+1 / -1: the bow's end of the hull frame's x (the bulb's, the job's, or the end
+    whose last 3 % of the length is the narrower: a stem against a transom)."""
+    if sp.bow_sign is not None:
+        return int(sp.bow_sign)
+    if bulb is not None:
+        return int(bulb.bow_sign)
+    lo, hi = P[:, 0].min(), P[:, 0].max()
+    w_hi = np.abs(P[P[:, 0] > hi - 0.03 * length, 1]).mean()
+    w_lo = np.abs(P[P[:, 0] < lo + 0.03 * length, 1]).mean()
+    return 1 if w_hi <= w_lo else -1
 
 
-def _skin_side(mesh_h: Mesh, xs: np.ndarray, side: int, fit: FitParams, warnings: list[str]):
-    """(SurfaceFit in the hull frame, x range) of one side, or None."""
-    secs = stations(mesh_h, xs)
-    zc = 0.5 * float(mesh_h.vertices[:, 2].min() + mesh_h.vertices[:, 2].max())
-    runs = [half_section(s, side, zc) for s in secs]
-    chosen_idx = _longest_block(consistent_stations(runs))
-    chosen = [runs[i] for i in chosen_idx]
-    name = "port" if side > 0 else "starboard"
-    if len(chosen) < 4:
-        warnings.append(f"{name} side: only {len(chosen)} usable stations, not skinned")
-        return None
-    c = fit.curve
-    u = np.linspace(0.0, 1.0, SECTION_POINTS)
-    try:
-        f = skin_sections(chosen, degree_u=c.degree, degree_v=fit.skin.degree_v, tol_mm=c.tol_mm,
-                          max_ctrl_u=min(c.max_ctrl, SECTION_POINTS // 3), fixed_ends=False,
-                          tol_measure=c.tol_measure, param_correction=c.param_correction,
-                          newton_steps=c.newton_steps, params=[u] * len(chosen),
-                          projection_steps=fit.skin.projection_steps)
-    except FittingError as e:
-        warnings.append(f"{name} side: skinning failed: {e}")
-        return None
-    return f, (float(xs[chosen_idx[0]]), float(xs[chosen_idx[-1]]))
+def _deck(P: np.ndarray, N: np.ndarray, voxel: float, zc: float) -> np.ndarray:
+    """(N,) bool: the deck lid's points (module doc, step 3)."""
+    up = np.flatnonzero(N[:, 2] > DECK_NZ)
+    mask = np.zeros(P.shape[0], dtype=bool)
+    if up.size < DECK_SHARE * P.shape[0]:
+        return mask
+    comp = voxel_components(P[up], voxel)
+    for cid, count in zip(*np.unique(comp, return_counts=True), strict=True):
+        m = up[comp == cid]
+        if count >= DECK_SHARE * P.shape[0] and np.median(P[m, 2]) > zc:
+            mask[m] = True
+    return mask
 
 
 def model_hull(points: np.ndarray, normals: np.ndarray | None, mesh: Mesh,
                seg_params: SegmentationParams, sec_params: SectionParams, fit_params: FitParams,
                progress: ProgressFn | None = None) -> ModelResult:
-    """Skinned sides, least-squares bulb and ends of a registered hull cloud and its mesh."""
+    """Named patches (deck, sides, bulb, end charts) of a registered hull cloud (N, 3)
+    with normals (N, 3) or None, and its mesh (module doc)."""
+    from ...filtering import estimate_spacing
+    from ...filtering.report import check_normals, check_points
+
+    points = check_points(points, min_points=100)
+    if normals is not None:
+        normals = check_normals(normals, points.shape[0])
     sp = seg_params
     report_progress(progress, 0.0, "hull: frame")
     frame = detect_hull_axes(mesh, up_hint=sp.up_hint)
@@ -137,13 +130,22 @@ def model_hull(points: np.ndarray, normals: np.ndarray | None, mesh: Mesh,
     Tinv = invert_rigid(T)
     mesh_h = Mesh(transform_points(Tinv, mesh.vertices), mesh.triangles)
     P = transform_points(Tinv, points)
+    N = _normals_h(P, normals, mesh_h, T[:3, :3])
     lo, hi = mesh_h.vertices.min(axis=0), mesh_h.vertices.max(axis=0)
+    zc = 0.5 * float(lo[2] + hi[2])
+    scale = _mesh_scale(mesh_h)
+    spacing = estimate_spacing(points)
+    rng = np.random.default_rng(0)
     warnings: list[str] = []
 
     bulb = None
     if sp.detect_bulb:
-        bulb = detect_bulb(mesh, frame, bow_sign=sp.bow_sign, waterline_z_mm=sp.waterline_z_mm,
-                           min_prominence=sp.bulb_min_prominence)
+        try:
+            bulb = detect_bulb(mesh, frame, bow_sign=sp.bow_sign, waterline_z_mm=sp.waterline_z_mm,
+                               min_prominence=sp.bulb_min_prominence)
+        except FIT_ERRORS as e:
+            warnings.append(f"bulb: not detected ({type(e).__name__}: {e})")
+    bow = _bow_sign(bulb, sp, P, frame.length_mm)
     report_progress(progress, 0.1, "hull: stations and waterlines")
     sc = sec_params
     xs = _positions(sc.stations_x_mm, sc.station_spacing_mm, sc.station_count, lo[0], hi[0])
@@ -160,60 +162,102 @@ def model_hull(points: np.ndarray, normals: np.ndarray | None, mesh: Mesh,
     if bulb is not None and "bulb" not in regions:
         # the bulb's x values are bow-signed (``recon_core.segmentation.Bulb``)
         regions["bulb"] = (P[:, 0] * bulb.bow_sign > bulb.neck_x_mm) & (P[:, 2] < bulb.neck_z_mm)
-    in_region = np.zeros(P.shape[0], dtype=bool)
+    taken = np.zeros(P.shape[0], dtype=bool)
     for m in regions.values():
-        in_region |= m
+        taken |= m
     patches: list[Patch] = []
+
+    report_progress(progress, 0.2, "hull: deck")
+    voxel = max(3.0 * spacing, float(np.ptp(P, axis=0).max()) / 2048)
+    deck = _deck(P, N, voxel, zc) & ~taken
+    if deck.any():
+        try:
+            f = fit_graph(P[deck], 3, fit_params, MAX_FIT_POINTS, rng)
+        except FIT_ERRORS as e:
+            warnings.append(f"deck: {e}; left to the charts")
+        else:
+            patches.append(Patch("deck", transform_surface(f.arrays, T), "lsq", f.rms_mm, f.max_mm,
+                                 int(f.u.size), f.converged, np.flatnonzero(deck)))
+            taken |= deck
+
     report_progress(progress, 0.3, "hull: skinning the sides")
     xs_skin = _positions(None, None, SKIN_STATIONS, lo[0], hi[0])
     if bulb is not None:  # the sides stop at the bulb's neck
         xs_skin = xs_skin[xs_skin * bulb.bow_sign < bulb.neck_x_mm]
-    covered = np.zeros(P.shape[0], dtype=bool)
+    side_taken = np.zeros(P.shape[0], dtype=bool)
+    skinned: dict[str, list[float]] = {}
     for side, name in ((1, "port_side"), (-1, "starboard_side")):
-        got = _skin_side(mesh_h, xs_skin, side, fit_params, warnings)
-        on_side = side * P[:, 1] > 0
-        if got is None:
+        try:
+            runs, block = side_runs(mesh_h, xs_skin, side, scale, keel_tol_mm=0.02 * frame.beam_mm)
+        except FIT_ERRORS as e:
+            warnings.append(f"{name}: no station runs ({type(e).__name__}: {e}); fitted as charts")
             continue
-        f, (x0, x1) = got
-        region = on_side & (P[:, 0] >= x0) & (P[:, 0] <= x1) & ~in_region
-        covered |= region
+        if block.size < 4:
+            warnings.append(f"{name}: only {block.size} usable stations, not skinned")
+            continue
+        x0, x1 = float(xs_skin[block[0]]), float(xs_skin[block[-1]])
+        cand = np.flatnonzero((side * P[:, 1] >= 0) & (P[:, 0] >= x0) & (P[:, 0] <= x1) & ~taken)
+        try:
+            base = skin_side([runs[i] for i in block], fit_params)
+            f, near = refine_on_points(base.arrays, P[cand], fit_params, MAX_FIT_POINTS, rng, scale)
+        except FIT_ERRORS as e:  # that side's points are left to the charts
+            warnings.append(f"{name}: not skinned ({type(e).__name__}: {e}); fitted as charts")
+            continue
+        mine = cand[near]
+        side_taken[mine] = True
+        skinned[name] = [x0, x1]
         patches.append(Patch(name, transform_surface(f.arrays, T), "skinned", f.rms_mm, f.max_mm,
-                             int(f.u.size), f.converged, np.flatnonzero(region)))
-        # the ends beyond the skinned stations, per side, on their own planes
-        for end, sel in (("aft", P[:, 0] < x0), ("fore", P[:, 0] > x1)):
-            m = on_side & sel & ~in_region
-            if m.sum() < 500:
-                continue
-            g = lsq_fit(points[m], fit_params, fit_plane(points[m]))
-            patches.append(Patch(f"{name}_{end}", g.arrays, "lsq", g.rms_mm, g.max_mm,
-                                 int(m.sum()), g.converged, np.flatnonzero(m)))
-    report_progress(progress, 0.8, "hull: regions")
+                             int(f.u.size), f.converged, mine))
+    taken |= side_taken
+
+    report_progress(progress, 0.6, "hull: regions")
     for name, m in regions.items():
         if m.sum() < 500:
             warnings.append(f"region {name!r}: {int(m.sum())} points, not fitted")
             continue
-        if name == "bulb":  # a tube along the length: r(angle, x) on a base cylinder
-            c = points[m].mean(axis=0)
-            q = transform_points(Tinv, points[m]) - transform_points(Tinv, c[None])[0]
-            base = CylinderBase(axis_point=c, axis_dir=T[:3, 0],
-                                radius=float(np.median(np.hypot(q[:, 1], q[:, 2]))),
-                                ref_dir=-T[:3, 2])
-        else:
-            base = fit_plane(points[m])
-        g = lsq_fit(points[m], fit_params, base)
-        patches.append(Patch(name, g.arrays, "lsq", g.rms_mm, g.max_mm, int(m.sum()),
+        try:
+            if name == "bulb":  # a tube along the length: r(angle, x) on a base cylinder
+                q = P[m]
+                c = q.mean(axis=0)
+                base = CylinderBase(axis_point=c, axis_dir=np.array([1.0, 0.0, 0.0]),
+                                    radius=float(np.median(np.hypot(q[:, 1] - c[1], q[:, 2] - c[2]))),
+                                    ref_dir=np.array([0.0, 0.0, -1.0]))
+                g = lsq_fit(q, fit_params, base)
+                arrays = transform_surface(g.arrays, T)
+            else:
+                g = lsq_fit(points[m], fit_params, fit_plane(points[m]))
+                arrays = g.arrays
+        except FIT_ERRORS as e:  # its points are left to the charts
+            warnings.append(f"region {name!r}: {type(e).__name__}: {e}; fitted as charts")
+            taken &= ~m
+            continue
+        patches.append(Patch(name, arrays, "lsq", g.rms_mm, g.max_mm, int(m.sum()),
                              g.converged, np.flatnonzero(m)))
+
+    report_progress(progress, 0.7, "hull: ends")
+    xm = 0.5 * float(lo[0] + hi[0])
+    patches += fit_charts(
+        P, N, ~taken, T, fit_params, spacing_mm=spacing,
+        min_points=max(200, int(MIN_CHART_SHARE * P.shape[0])), max_points=MAX_FIT_POINTS,
+        names=CHART_NAMES[:4] + ((CHART_NAMES[4], CHART_NAMES[5]) if bow > 0 else
+                                 (CHART_NAMES[5], CHART_NAMES[4])),
+        end_of=lambda x: "fore" if (x - xm) * bow > 0 else "aft", warnings=warnings)
     if not patches:
         raise FittingError("hull: no patch could be fitted")
+    covered = np.zeros(P.shape[0], dtype=bool)
+    for p in patches:
+        covered[p.point_index] = True
     summary = {
         "length_mm": frame.length_mm, "beam_mm": frame.beam_mm, "depth_mm": frame.depth_mm,
         "bulb": None if bulb is None else {
             "bow_sign": bulb.bow_sign, "x_range_mm": np.asarray(bulb.x_range_mm).tolist(),
             "z_range_mm": np.asarray(bulb.z_range_mm).tolist(),
             "half_breadth_mm": bulb.half_breadth_mm, "prominence_mm": bulb.prominence_mm},
+        "bow_sign": bow,
         "regions": {name: int(m.sum()) for name, m in regions.items()},
         "stations_x_mm": xs.tolist(), "waterlines_z_mm": zs.tolist(),
-        "points_not_covered": int((~covered & ~in_region).sum()),
+        "skinned_x_mm": skinned,
+        "points_not_covered": int((~covered).sum()),
     }
     report_progress(progress, 1.0, "hull modelled")
     return ModelResult("hull", tuple(patches), summary, {"stations": st, "waterlines": wl}, T,

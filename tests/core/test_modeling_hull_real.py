@@ -1,0 +1,122 @@
+"""Hull modelling of simulated scans of the real test ships (KCS, KVLCC2, DTMB 5415
+model OBJs, ``../shared/data``) and of the Wigley hull, with the views placed by their
+true poses: the modelling's own error, apart from registration's.
+
+The chain is the pipeline's from the views on (per-view filtering in the view's frame,
+merge, thinning, bilateral filter, Poisson mesh), with fewer points than the pipeline
+test (``test_pipeline_real_hulls``: 9 views × 120 k); the same stations (six around,
+three tripods under the keel) and the same measure: the foot points of the (unsmoothed)
+scan points on the surfaces, against the original design mesh.
+
+Issue bar: p95 ≤ 1 mm at model scale. Measured (seed 2, 9 × 40 k points, 2026-12):
+KCS 0.33 mm, DTMB 5415 0.32 mm, KVLCC2 0.37 mm; Wigley sides against the analytic
+hull RMS 0.06 mm, max 0.5 mm (bar 0.2 / 1.0).
+"""
+
+import numpy as np
+import pytest
+
+from recon_core import synthetic as syn
+from recon_core.deviation import deviation_report, project_on_mesh
+from recon_core.filtering import bilateral_filter, filter_merged, filter_view
+from recon_core.meshing import build_mesh
+from recon_core.modeling.hull import model_hull
+from recon_core.params import PipelineParams
+from recon_core.types import Mesh, transform_normals, transform_points
+
+HULLS = {
+    "kcs": "hull_kcs_model_obj/KCS_ship.obj",
+    "kvlcc2": "hull_kvlcc2_model_obj/KVLCC2_ship.obj",
+    "dtmb5415": "hull_dtmb5415_model_obj/DTMB5415_ship.obj",
+}
+SIGMA = 0.3
+
+
+def _under_keel(V: np.ndarray) -> np.ndarray:
+    """The pipeline test's three tripods under the hull (along the keel, off the centreline)."""
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    c = 0.5 * (lo + hi)
+    length = hi[0] - lo[0]
+    z = lo[2] - 0.8 * (hi[2] - lo[2])
+    return np.array([[c[0] + f * length, c[1] + s * 0.3 * (hi[1] - lo[1]), z]
+                     for f, s in ((-0.3, 1.0), (0.0, -1.0), (0.3, 1.0))])
+
+
+def _cloud_and_mesh(scans, params: PipelineParams):
+    """The pipeline's filter and mesh stages on views placed by their true poses:
+    (points to model, raw points to measure, normals, mesh)."""
+    pts, nrm = [], []
+    for s in scans:
+        v, _ = filter_view(s.view, params.filtering)
+        pts.append(transform_points(s.T_world_view, v.points))
+        nrm.append(transform_normals(s.T_world_view, v.normals))
+    fp = params.filtering
+    raw, n, _ = filter_merged(np.vstack(pts), np.vstack(nrm), fp.model_copy(update={"bilateral": False}))
+    p, _ = bilateral_filter(raw, n, k=fp.bilateral_k, sigma_d_mm=fp.bilateral_sigma_d_mm,
+                            sigma_n_mm=fp.bilateral_sigma_n_mm, iterations=fp.bilateral_iterations)
+    return p, raw, n, build_mesh(p, n, params.meshing).mesh
+
+
+@pytest.fixture(scope="module", params=sorted(HULLS))
+def real_hull(request, shared_data):
+    params = PipelineParams()
+    V, F = syn.load_mesh(shared_data / HULLS[request.param], unit="m")
+    V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
+    scans = syn.simulate_scans(V, F, np.vstack([ring, _under_keel(V)]), points_per_view=40_000,
+                               noise_sigma_mm=SIGMA, outlier_fraction=0.01, seed=2)
+    p, raw, n, mesh = _cloud_and_mesh(scans, params)
+    res = model_hull(p, n, mesh, params.segmentation, params.sections, params.fitting)
+    return request.param, Mesh(V, F), raw, res
+
+
+@pytest.mark.slow
+def test_real_hull_model_within_a_millimetre_of_the_design(real_hull):
+    name, design, raw, res = real_hull
+    rep = deviation_report(raw, [(p.name, p.arrays) for p in res.patches])
+    assert rep.outside_count < 0.005 * raw.shape[0]
+    d = np.abs(project_on_mesh(rep.foot[~rep.outside], design).distance)
+    p95 = float(np.percentile(d, 95))
+    worst = max(((float(np.percentile(d[rep.patch[~rep.outside] == k], 95)), n)
+                 for k, n in enumerate(rep.patch_names) if (rep.patch[~rep.outside] == k).any()))
+    assert p95 <= 1.0, f"{name}: p95 {p95:.3f} mm (median {np.median(d):.3f}); worst patch {worst}"
+
+
+@pytest.mark.slow
+def test_real_hull_patches_and_figures(real_hull):
+    name, design, raw, res = real_hull
+    names = {p.name for p in res.patches}
+    assert {"deck", "port_side", "starboard_side"} <= names  # the lid is its own patch
+    assert (res.summary["bulb"] is not None) == (name in ("kcs", "kvlcc2"))
+    if res.summary["bulb"] is not None:
+        assert "bulb" in names
+    # the bow: the bulb's end (KCS / KVLCC2), the stem against the transom (DTMB 5415); the
+    # three design meshes have x positive aft
+    R = res.frame[:3, :3]
+    assert res.summary["bow_sign"] * R[0, 0] < 0
+    lo, hi = design.vertices.min(axis=0), design.vertices.max(axis=0)
+    assert abs(res.summary["length_mm"] - (hi[0] - lo[0])) < 0.01 * (hi[0] - lo[0])
+    # the sides are skinned over most of the length; every point is some patch's
+    for side in ("port_side", "starboard_side"):
+        x0, x1 = res.summary["skinned_x_mm"][side]
+        assert x1 - x0 > 0.6 * res.summary["length_mm"], (side, x0, x1)
+    assert res.summary["points_not_covered"] < 0.01 * raw.shape[0]
+
+
+@pytest.mark.slow
+def test_wigley_sides_against_the_analytic_hull():
+    params = PipelineParams()
+    V, F, st = syn.hull_scan_setup(n_views=5, seed=3)
+    surf = syn.WigleySurface()
+    scans = syn.simulate_scans(V, F, st, points_per_view=60_000, noise_sigma_mm=SIGMA,
+                               outlier_fraction=0.01, seed=3, surface=surf)
+    p, _, n, mesh = _cloud_and_mesh(scans, params)
+    res = model_hull(p, n, mesh, params.segmentation, params.sections, params.fitting)
+    patches = {q.name: q for q in res.patches}
+    for side in ("port_side", "starboard_side"):
+        a = patches[side].arrays
+        (u0, u1), (v0, v1) = a.domain
+        u, v = np.meshgrid(np.linspace(u0, u1, 120), np.linspace(v0, v1, 120))
+        S = a.evaluate(u.ravel(), v.ravel())  # the whole patch, world = ship frame
+        d = surf.residual(S) / np.linalg.norm(surf.gradient(S), axis=1)
+        rms, worst = float(np.sqrt(np.mean(d**2))), float(np.abs(d).max())
+        assert rms <= 0.2 and worst <= 1.0, f"{side}: RMS {rms:.3f}, max {worst:.3f} mm"
