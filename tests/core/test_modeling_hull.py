@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 
 from recon_core.bspline import SurfaceArrays
-from recon_core.errors import ParameterError
+from recon_core.errors import FittingError, ParameterError
 from recon_core.fitting import project_to_surface
 from recon_core.modeling.hull import model_hull
 from recon_core.modeling.hull.charts import fit_graph, normal_classes, voxel_components
 from recon_core.modeling.hull.sections import clip_side, ordered_run, station_run
-from recon_core.modeling.hull.sides import distance_to_base
+from recon_core.modeling.hull.sides import distance_to_base, skin_side
 from recon_core.params import PipelineParams
 from recon_core.params.fitting import FitParams
 from recon_core.sections.section import Section
@@ -223,3 +223,37 @@ def test_model_hull_refuses_bad_input():
         model_hull(bad, None, mesh, p.segmentation, p.sections, p.fitting)
     with pytest.raises(ParameterError):
         model_hull(P, np.ones((10, 3)), mesh, p.segmentation, p.sections, p.fitting)
+
+
+@pytest.mark.parametrize("error", [ParameterError("section 3 runs the other way from section 0"),
+                                   FittingError("normal equations are singular"),
+                                   np.linalg.LinAlgError("singular matrix")])
+def test_a_side_that_cannot_be_skinned_falls_back_to_charts(monkeypatch, error):
+    """A skinning failure (as at the Wigley pipeline test of 76edca6) must not fail the
+    model: that side's points are fitted as least-squares charts, with a warning."""
+    import recon_core.modeling.hull as hull
+
+    V, F = wigley_hull_mesh()
+    mesh = Mesh(V, F)
+    P = sample_mesh(mesh, 30_000, seed=7)
+    surf = WigleySurface()
+    g = surf.gradient(P)
+    n = g / np.linalg.norm(g, axis=1, keepdims=True)
+    calls = []
+
+    def failing(runs, fit):
+        calls.append(len(runs))
+        if len(calls) == 1:  # the port side
+            raise error
+        return skin_side(runs, fit)
+
+    monkeypatch.setattr(hull, "skin_side", failing)
+    p = PipelineParams()
+    res = model_hull(P, n, mesh, p.segmentation, p.sections, p.fitting)
+    names = {q.name for q in res.patches}
+    assert "port_side" not in names and "starboard_side" in names
+    assert any(w.startswith("port_side: not skinned") for w in res.warnings), res.warnings
+    assert res.summary["points_not_covered"] < 0.01 * P.shape[0]
+    for q in res.patches:  # the charts that took the port side stand on its points
+        if q.name != "starboard_side":
+            assert q.rms_mm < 0.1, (q.name, q.rms_mm)
