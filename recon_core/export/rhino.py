@@ -101,15 +101,47 @@ def _rhino_mesh(mesh: Mesh) -> Any:
     return out
 
 
+#: triangles of the mesh embedded in a 3DM: rhino3dm adds vertices and faces one Python
+#: call at a time (~25 us each) and compresses on write, so a 3 M-triangle scan mesh took
+#: 74 s; the full mesh is in mesh.ply / mesh.stl, the 3DM gets a preview of this size.
+MAX_3DM_MESH_TRIANGLES = 200_000
+
+
+def _preview(mesh: Mesh, max_triangles: int) -> Mesh:
+    """The mesh, or a vertex-clustered copy of about ``max_triangles`` (Open3D)."""
+    verts, tris, _ = check_mesh(mesh)
+    if tris.shape[0] <= max_triangles:
+        return mesh
+    import open3d as o3d
+
+    m = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(verts),
+                                  o3d.utility.Vector3iVector(tris.astype(np.int32)))
+    # cell edge from the area: a surface of area A in cells of edge c has ~2 A / c^2 triangles
+    cell = float(np.sqrt(2.0 * max(m.get_surface_area(), 1e-12) / max_triangles))
+    for _ in range(6):
+        out = m.simplify_vertex_clustering(cell)
+        if len(out.triangles) <= max_triangles:
+            break
+        cell *= 1.25
+    out.remove_degenerate_triangles()
+    out.remove_unreferenced_vertices()
+    out.compute_vertex_normals()
+    return Mesh(vertices=np.asarray(out.vertices, dtype=np.float64),
+                triangles=np.asarray(out.triangles, dtype=np.int64),
+                vertex_normals=np.asarray(out.vertex_normals, dtype=np.float64))
+
+
 def write_3dm(
     path: str | os.PathLike,
     patches: Patches,
     mesh: Mesh | None = None,
     *,
     mesh_name: str = "scan_mesh",
+    max_mesh_triangles: int = MAX_3DM_MESH_TRIANGLES,
 ) -> None:
     """A Rhino 3DM model (millimetres): every patch a named ``NurbsSurface`` and, if
-    given, the mesh as a named ``Mesh`` object. Written atomically."""
+    given, the mesh as a named ``Mesh`` object (vertex-clustered to about
+    ``max_mesh_triangles`` when it is larger). Written atomically."""
     items = check_patches(patches)
     if Path(path).suffix.lower() != ".3dm":
         raise ParameterError(f"{path}: write_3dm needs a .3dm path")
@@ -122,7 +154,7 @@ def write_3dm(
     if mesh is not None:
         attrs = rhino3dm.ObjectAttributes()
         attrs.Name = mesh_name
-        model.Objects.AddMesh(_rhino_mesh(mesh), attrs)
+        model.Objects.AddMesh(_rhino_mesh(_preview(mesh, max_mesh_triangles)), attrs)
     with atomic_target(path) as tmp:
         if not model.Write(tmp, 0):
             raise ExportError(f"{path}: rhino3dm could not write the model")

@@ -37,6 +37,14 @@ def library_versions() -> dict[str, str]:
     return out
 
 
+def _ratio(num, den) -> float | None:
+    """num / den, or None (JSON null) where a section value is undefined (NaN on disk
+    reads back as null, see :mod:`.workspace`)."""
+    if num is None or den is None or not den:
+        return None
+    return float(num) / float(den)
+
+
 def _opt(ws: Workspace, rel: str):
     return ws.read_json(rel) if ws.exists(rel) else None
 
@@ -92,7 +100,7 @@ def build_report(ws: Workspace, params: PipelineParams) -> dict:
                      "right_handed": summary["right_handed"],
                      "axis_point_mm": summary["axis_point_mm"], "axis_dir": summary["axis_dir"],
                      "blade_parameters": [
-                         dict(row, pitch_over_D=row["pitch_mm"] / summary["diameter_mm"])
+                         dict(row, pitch_over_D=_ratio(row.get("pitch_mm"), summary["diameter_mm"]))
                          for row in summary["blade_parameters"]],
                      "files": ["blade_parameters.csv", "sections.png"]}
     elif model.get("kind") == "hull":

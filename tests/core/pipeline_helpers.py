@@ -12,9 +12,13 @@ from recon_core.pipeline import Workspace, run_pipeline
 from recon_core.types import invert_rigid, transform_points
 
 
-def run_job(scans, workdir: Path, params: dict | None = None, until: str = "report"):
-    """Write the scans as PLY, run the pipeline on them; returns the workspace."""
-    files = syn.write_scans(scans, workdir / "scans", fmt="ply")
+def run_job(scans, workdir: Path, params: dict | None = None, until: str = "report",
+            fmt: str = "ply"):
+    """Write the scans (PLY, or one E57 that carries each view's ``T_world_view_hint`` as
+    its scan pose, the way a scanner's registration software exports a station), run the
+    pipeline on them; returns the workspace."""
+    hints = fmt == "e57" and all(s.view.T_world_view_hint is not None for s in scans)
+    files = syn.write_scans(scans, workdir / "scans", fmt=fmt, with_pose_hints=hints)
     ws = Workspace(workdir / "job")
     for f in files:
         ws.add_input(f.name, f, copy=False)

@@ -165,6 +165,20 @@ def test_3dm_round_trip_evaluates_like_ours(tmp_path, mesh):
         assert np.allclose(arr.ctrl, want.ctrl, rtol=1e-14, atol=1e-12)
 
 
+def test_3dm_embeds_a_large_mesh_as_a_preview_near_the_surface(tmp_path, mesh):
+    """Over the cap the 3DM gets a vertex-clustered copy (the full mesh is in PLY / STL)."""
+    cap = mesh.n_triangles // 4
+    path = tmp_path / "model.3dm"
+    write_3dm(path, [("a", bicubic_patch())], mesh=mesh, max_mesh_triangles=cap)
+    [m] = [o.Geometry for o in rhino3dm.File3dm.Read(str(path)).Objects
+           if isinstance(o.Geometry, rhino3dm.Mesh)]
+    assert 0.3 * cap <= m.Faces.Count <= cap
+    v = np.array([[p.X, p.Y, p.Z] for p in m.Vertices])
+    centre = np.array([61_234.5678, -4_321.125, 987.25])
+    r = np.linalg.norm(v - centre, axis=1)
+    assert np.abs(r - 800.0).max() < 0.05 * 800.0  # on the sphere within a cell
+
+
 def test_3dm_refuses_bad_paths(tmp_path):
     with pytest.raises(ParameterError, match=".3dm"):
         write_3dm(tmp_path / "x.step", [("a", bicubic_patch())])

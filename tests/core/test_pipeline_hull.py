@@ -2,6 +2,10 @@
 
 Issue bar: σ = 0.3 mm; the fitted surface against the analytic surface RMS ≤ 0.2 mm and
 max ≤ 1 mm; the scan points' deviation RMS within 20 % of σ.
+
+The scans come as one E57 whose scan poses are a rough guess (2° and 20 mm off): the
+registration refines them, so this measures the modelling (registration from no hints:
+tests/core/test_registration_synthetic.py).
 """
 
 import numpy as np
@@ -26,8 +30,10 @@ def _surface_grid(arr: SurfaceArrays, n: int = 120) -> np.ndarray:
 def wigley_job(tmp_path_factory):
     V, F, stations = syn.hull_scan_setup(n_views=5, seed=3)
     scans = syn.simulate_scans(V, F, stations, points_per_view=100_000, noise_sigma_mm=SIGMA,
-                               outlier_fraction=0.01, seed=3, surface=syn.WigleySurface())
-    ws = run_job(scans, tmp_path_factory.mktemp("wigley"), {"object": {"kind": "hull"}})
+                               outlier_fraction=0.01, seed=3, surface=syn.WigleySurface(),
+                               pose_hint_error=(2.0, 20.0))
+    ws = run_job(scans, tmp_path_factory.mktemp("wigley"), {"object": {"kind": "hull"}},
+                 fmt="e57")
     return scans, ws
 
 

@@ -3,6 +3,11 @@
 Issue bar: registration → filtering → fitting recovers Z = 5, D within 0.5 mm, and pitch
 and chord at each r/R from 0.4 to 0.95 within 1 % of the table. Plus the job's artifacts,
 a valid report, and STEP / IGES files that read back exactly.
+
+The scans come as one E57 whose scan poses are a rough guess (3° and 5 mm off each true
+pose, as a total station or a scanner's own registration gives): registration refines
+them (coarse from the hints, ICP, pose graph), so this measures the modelling. The bars
+for registration from no hints at all are in tests/core/test_registration_synthetic.py.
 """
 
 import json
@@ -22,9 +27,9 @@ def vp1304_job(tmp_path_factory, shared_data):
     design = syn.vp1304_design(shared_data / "propeller_pptc_vp1304" / "case2_PPTC.PFF")
     V, F, stations = syn.propeller_scan_setup(design, n_views=6, seed=1)
     scans = syn.simulate_scans(V, F, stations, points_per_view=100_000, noise_sigma_mm=0.5,
-                               outlier_fraction=0.01, seed=1)
+                               outlier_fraction=0.01, seed=1, pose_hint_error=(3.0, 5.0))
     params = {"object": {"kind": "propeller"}, "sections": {"r_over_R": list(RADII)}}
-    ws = run_job(scans, tmp_path_factory.mktemp("vp1304"), params)
+    ws = run_job(scans, tmp_path_factory.mktemp("vp1304"), params, fmt="e57")
     return design, ws
 
 

@@ -3,7 +3,8 @@ whole pipeline; the surfaces against the original mesh.
 
 Issue bar: the fitted surfaces' deviation from the original mesh has p95 ≤ 1 mm at model
 scale. Measured where the surfaces stand for data: at the foot points of the scan points
-on them (a patch's corners beyond the data are not surface the model claims).
+on them (a patch's corners beyond the data are not surface the model claims). The scans
+come as one E57 with rough scan poses (2° and 20 mm off), refined by the registration.
 """
 
 import numpy as np
@@ -42,8 +43,8 @@ def test_real_hull_surfaces_within_a_millimetre_of_the_design(name, shared_data,
     V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
     stations = np.vstack([ring, _under_keel(V)])
     scans = syn.simulate_scans(V, F, stations, points_per_view=120_000, noise_sigma_mm=0.3,
-                               outlier_fraction=0.01, seed=2)
-    ws = run_job(scans, tmp_path, {"object": {"kind": "hull"}}, until="fit")
+                               outlier_fraction=0.01, seed=2, pose_hint_error=(2.0, 20.0))
+    ws = run_job(scans, tmp_path, {"object": {"kind": "hull"}}, until="fit", fmt="e57")
     points = load_scan_points(ws)
     rep = deviation_report(points, load_patches(ws))
     feet = to_truth(scans, ws, rep.foot[~rep.outside])

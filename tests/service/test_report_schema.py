@@ -137,11 +137,7 @@ def test_real_report_validates(direct_reference: Any) -> None:
     out = direct_reference({"object": {"kind": "propeller"}})
     text = (out / "report.json").read_text()
     validate_report(json.loads(text))
-    try:
-        strict_json(text)
-    except ValueError as e:  # measured: chord_mm NaN at r/R 0.95 of the simulated propeller
-        pytest.xfail(f"{e}; recon_core/pipeline/report.py should write null for undefined "
-                     "section values")
+    strict_json(text)  # undefined section values (a tip section that misses) are null
 
 
 def strict_json(text: str) -> Any:
