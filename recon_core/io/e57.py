@@ -4,7 +4,9 @@ Every ``/data3D`` child is one View, in its own frame; its ``pose`` (rotation
 quaternion w, x, y, z and translation, metres) becomes ``T_world_view_hint`` with
 the translation in millimetres, so ``transform_points(T_world_view_hint, points)``
 gives file-world coordinates. A scan without a pose has the identity pose (the
-standard's rule) and ``meta["pose_in_file"] = False``.
+standard's rule) and ``meta["pose_in_file"] = False``. The scanner stands at the
+origin of each scan's own frame: ``meta["scanner_position_mm"] = [0, 0, 0]`` (what
+registration and filtering orient normals towards).
 
 We read the compressed vector ourselves with ``libe57.SourceDestBuffer`` (pye57's
 ``read_scan_raw`` refuses extension fields and buffers row indices as uint16):
@@ -180,6 +182,8 @@ def _read_one(e57, libe57, scan, names, n, path, vname, where, factor, meta) -> 
     col = arrays.get("columnIndex")
     T, has_pose = pose_matrix(scan, libe57, path, where, factor)
     meta["pose_in_file"] = has_pose
+    # E57 points are in the scan's own (scanner) frame; the pose maps them to the file's
+    meta["scanner_position_mm"] = [0.0, 0.0, 0.0]
     if row is not None:
         ib = _index_bounds(scan, libe57)
         if ib:

@@ -69,10 +69,11 @@ class RegistrationParams(BaseModel):
         12, ge=0, le=100, description="Gauss-Newton steps of the joint refinement"
     )
     joint_samples_per_view: int = Field(
-        8000,
+        30_000,
         ge=200,
         le=1_000_000,
-        description="source points per view and pair direction in the joint step",
+        description="source points per view in the final joint step (a quarter in its first "
+        "pass); the accuracy along nearly free motions grows with its square root",
     )
     joint_min_overlap: float = Field(
         0.1,

@@ -15,13 +15,17 @@ Scales are **derived from the data**, never tuned per data set:
 * normal radius 2.5 voxels, FPFH radius 5 voxels (Rusu, Blodow & Beetz 2009, the
   usual 2x / 5x of the Open3D global registration tutorial).
 
-Normals are oriented consistently (FPFH depends on their sign): from the view's own
-normals if it has them, else towards ``view.meta["viewpoint_mm"]`` (the scanner
-position in the view's frame) if given, else by consistent tangent-plane propagation
-(Hoppe et al. 1992, Open3D ``orient_normals_consistent_tangent_plane``) with the
-global sign chosen so that most normals point away from the view's centroid (outward
-on the closed or convex objects we scan). Finer levels copy the orientation of the
-nearest coarse normal.
+Normals are oriented consistently (FPFH depends on their sign): towards the scanner
+when its position in the view's frame is known (:func:`.scanner.scanner_position`:
+``meta["scanner_position_mm"]``, the alias ``meta["viewpoint_mm"]``, or the frame
+origin of a structured view that passes the spherical-grid test), on every level:
+the outward normal, reliably (``oriented_by = "scanner"``, :attr:`PreparedView.signed`);
+else from the view's own normals if it has them, else by consistent tangent-plane
+propagation (Hoppe et al. 1992, Open3D ``orient_normals_consistent_tangent_plane``)
+with the global sign chosen so that most normals point away from the view's centroid
+(outward on the closed or convex objects we scan). These two are guesses: finer
+levels copy the orientation of the nearest coarse normal, and the pair and joint
+steps compare such normals without their sign.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import View
+from .scanner import scanner_position
 
 #: minimum points a view must keep after thinning to be registered at all
 MIN_POINTS = 30
@@ -126,9 +131,10 @@ class PreparedView:
         normals: per level (N_l, 3) float64 unit normals, consistently oriented.
         fpfh: (N_0, 33) float64 FPFH descriptors of the coarse level.
         noise_mm: robust RMS distance of fine points from their local plane (roughness).
-        oriented_by: "view_normals" | "viewpoint" | "propagation".
+        oriented_by: "scanner" | "view_normals" | "propagation".
         boundary: (N_fine,) bool, fine points within 2.5 fine voxels of the scan's
             boundary (silhouettes, holes): see :func:`boundary_band`.
+        scanner_mm: (3,) scanner position in the view's frame, or None (unknown).
     """
 
     name: str
@@ -143,10 +149,16 @@ class PreparedView:
     oriented_by: str
     boundary: np.ndarray
     meta: dict = field(default_factory=dict)
+    scanner_mm: np.ndarray | None = None
 
     @property
     def n_levels(self) -> int:
         return len(self.voxels_mm)
+
+    @property
+    def signed(self) -> bool:
+        """The normals point towards the scanner: their sign is trustworthy."""
+        return self.oriented_by == "scanner"
 
     @property
     def centroid(self) -> np.ndarray:
@@ -161,6 +173,8 @@ class PreparedView:
             "fpfh": self.fpfh,
             "oriented_by": np.array(self.oriented_by),
             "boundary": self.boundary,
+            "scanner_mm": (np.full(3, np.nan) if self.scanner_mm is None
+                           else np.asarray(self.scanner_mm, dtype=np.float64)),
         }
         for i, (p, n) in enumerate(zip(self.points, self.normals, strict=True)):
             out[f"points_{i}"] = p
@@ -171,6 +185,7 @@ class PreparedView:
     def from_npz_dict(cls, d) -> PreparedView:
         vox = tuple(float(x) for x in np.asarray(d["voxels_mm"]))
         s = np.asarray(d["scalars"], dtype=np.float64)
+        sc = np.asarray(d["scanner_mm"], dtype=np.float64) if "scanner_mm" in d else None
         return cls(
             name=str(d["name"]),
             spacing_mm=float(s[0]),
@@ -183,6 +198,7 @@ class PreparedView:
             noise_mm=float(s[3]),
             oriented_by=str(d["oriented_by"]),
             boundary=np.asarray(d["boundary"], dtype=bool),
+            scanner_mm=sc if sc is not None and np.all(np.isfinite(sc)) else None,
         )
 
 
@@ -199,19 +215,17 @@ def _normals(points: np.ndarray, radius: float) -> np.ndarray:
     return np.asarray(pc.normals).copy()
 
 
-def _orient_coarse(
-    view: View, pts: np.ndarray, nrm: np.ndarray, voxel: float
-) -> tuple[np.ndarray, str]:
-    """Consistently oriented coarse normals and how the orientation was found."""
+def _towards(pts: np.ndarray, nrm: np.ndarray, scanner: np.ndarray) -> np.ndarray:
+    """Normals turned to face the scanner (the outward side of a scanned surface)."""
+    return np.where((np.sum(nrm * (scanner - pts), 1) < 0)[:, None], -nrm, nrm)
+
+
+def _orient_coarse(view: View, pts: np.ndarray, nrm: np.ndarray) -> tuple[np.ndarray, str]:
+    """Consistently oriented coarse normals (no scanner position) and how."""
     if view.normals is not None:
         _, idx = cKDTree(view.points).query(pts, k=1)
         ref = np.asarray(view.normals, dtype=np.float64)[idx]
         return np.where((np.sum(nrm * ref, 1) < 0)[:, None], -nrm, nrm), "view_normals"
-    vp = view.meta.get("viewpoint_mm") if view.meta else None
-    if vp is not None:
-        vp = np.asarray(vp, dtype=np.float64).reshape(3)
-        flip = np.sum(nrm * (vp - pts), 1) < 0
-        return np.where(flip[:, None], -nrm, nrm), "viewpoint"
     pc = _pcd(pts, nrm)
     pc.orient_normals_consistent_tangent_plane(10)
     n2 = np.asarray(pc.normals).copy()
@@ -287,8 +301,10 @@ def prepare_view(
     if not (np.isfinite(fine) and 0 < fine <= voxel_mm):
         raise ParameterError(f"fine_voxel_mm must be in (0, {voxel_mm}], got {fine}")
     voxels = tuple(float(v) for v in np.geomspace(voxel_mm, fine, n_levels))
+    scanner, _ = scanner_position(view)
     full = _pcd(pts)
     lvl_pts, lvl_nrm = [], []
+    how = "scanner"
     for i, v in enumerate(voxels):
         p = np.asarray(full.voxel_down_sample(v).points).copy()
         if p.shape[0] < MIN_POINTS:
@@ -296,8 +312,10 @@ def prepare_view(
                 f"view {view.name!r}: only {p.shape[0]} points left at voxel {v:.3g} mm"
             )
         n = _normals(p, 2.5 * v)
-        if i == 0:
-            n, how = _orient_coarse(view, p, n, v)
+        if scanner is not None:
+            n = _towards(p, n, scanner)
+        elif i == 0:
+            n, how = _orient_coarse(view, p, n)
         else:
             _, idx = cKDTree(lvl_pts[0]).query(p, k=1)
             n = np.where((np.sum(n * lvl_nrm[0][idx], 1) < 0)[:, None], -n, n)
@@ -316,4 +334,5 @@ def prepare_view(
         noise_mm=_roughness(lvl_pts[-1], lvl_nrm[-1]),
         oriented_by=how,
         boundary=boundary_band(lvl_pts[-1], lvl_nrm[-1], 2.5 * voxels[-1]),
+        scanner_mm=scanner,
     )

@@ -20,12 +20,18 @@ Convention: hypotheses are ``T_a_b`` (4, 4), mapping the source ``b`` into the t
 
 from __future__ import annotations
 
+import math
+import threading
+
 import numpy as np
 import open3d as o3d
 from scipy.spatial import cKDTree
 
 from ..errors import ParameterError, RegistrationError
 from .svd_icp import best_fit_transform, best_fit_transform_batch
+
+#: serialises the calls that seed and then draw from Open3D's global random engine
+_OPEN3D_RNG = threading.Lock()
 
 
 def feature_correspondences(
@@ -54,6 +60,22 @@ def _rotation_angle(R: np.ndarray) -> np.ndarray:
     return np.arccos(np.clip((tr - 1.0) / 2.0, -1.0, 1.0))
 
 
+def samples_needed(inlier_share: float, confidence: float = 0.999) -> float:
+    """Triplets to draw so that one is all-inlier with ``confidence`` (Fischler & Bolles
+    1981): ``log(1 - confidence) / log(1 - w**3)``, ``inf`` when ``w**3`` underflows.
+
+    Computed with :func:`math.log1p` on Python floats: ``1 - w**3`` rounds to 1 for
+    ``w < 1e-5`` and ``log(1) = 0`` would divide by zero (CI saw that warning).
+    """
+    w = min(max(float(inlier_share), 0.0), 1.0)
+    p = w**3
+    if not p > 0.0:
+        return math.inf
+    if p >= 1.0:
+        return 1.0
+    return math.log(1.0 - confidence) / math.log1p(-p)
+
+
 def ransac_hypotheses(
     pa: np.ndarray,
     pb: np.ndarray,
@@ -65,6 +87,7 @@ def ransac_hypotheses(
     mutual: np.ndarray | None = None,
     edge_ratio: float = 0.9,
     seed: int = 0,
+    normals: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> list[tuple[np.ndarray, int]]:
     """Top-k distinct RANSAC hypotheses ``(T_a_b, inlier count)``, best first.
 
@@ -79,6 +102,10 @@ def ransac_hypotheses(
         mutual: (M,) bool; half of the triplets are drawn from mutual matches.
         edge_ratio: Open3D's edge-length test: each triplet edge in b within this
             ratio of its edge in a.
+        normals: (na (Na, 3), nb (Nb, 3)) normals facing each view's scanner: an
+            inlier's normals must then also agree in sign (within 60 degrees), so that
+            a triplet laying one surface's back against the other's front scores
+            nothing (:func:`.verify.normals_agree`).
 
     Each hypothesis is re-estimated from all of its inliers (the local optimisation
     of LO-RANSAC, Chum et al. 2003) before the distinctness test.
@@ -90,6 +117,9 @@ def ransac_hypotheses(
     rng = np.random.default_rng(seed)
     A = pa[corr[:, 0]]
     B = pb[corr[:, 1]]
+    NA = NB = None
+    if normals is not None:
+        NA, NB = normals[0][corr[:, 0]], normals[1][corr[:, 1]]
     M = corr.shape[0]
     mut_idx = np.flatnonzero(mutual) if mutual is not None else np.empty(0, int)
     diam = float(np.linalg.norm(pb.max(0) - pb.min(0)))
@@ -97,6 +127,7 @@ def ransac_hypotheses(
     # screen on a fixed random subset of the correspondences; re-score the best on all
     sub = rng.choice(M, size=min(M, 1500), replace=False)
     A_s, B_s = A[sub], B[sub]
+    NA_s, NB_s = (NA[sub], NB[sub]) if NA is not None else (None, None)
     keep_R, keep_t, keep_s = [], [], []
     batch = 5000
     for start in range(0, n_samples, batch):
@@ -118,13 +149,18 @@ def ransac_hypotheses(
         for c0 in range(0, R.shape[0], 256):
             Rc, tc = R[c0 : c0 + 256], t[c0 : c0 + 256]
             moved = np.matmul(B_s[None], np.swapaxes(Rc, 1, 2)) + tc[:, None, :]
-            score = np.sum(np.sum((moved - A_s) ** 2, axis=2) < inlier_mm**2, axis=1)
+            hit = np.sum((moved - A_s) ** 2, axis=2) < inlier_mm**2
+            if NA_s is not None:
+                hit &= np.sum(np.matmul(NB_s[None], np.swapaxes(Rc, 1, 2)) * NA_s, axis=2) > 0.5
+            score = np.sum(hit, axis=1)
             keep_R.append(Rc)
             keep_t.append(tc)
             keep_s.append(score)
         # adaptive stop (Fischler & Bolles): enough samples for 99.9 % confidence
-        w = max(float(max(x.max() for x in keep_s)) / A_s.shape[0], 1e-6)
-        if start + nb >= np.log(1e-3) / np.log(max(1.0 - w**3, 1e-12)):
+        # (no inlier at all after a batch: a hopeless pair, stop; this is what the old
+        # log(1 - 1e-18) = 0 division did, by accident)
+        w = float(max(x.max() for x in keep_s)) / A_s.shape[0]
+        if w == 0.0 or start + nb >= samples_needed(w):
             break
     if not keep_s:
         return []
@@ -147,19 +183,24 @@ def ransac_hypotheses(
         far = _rotation_angle(dR) * radius + np.linalg.norm(moved_c - moved_c[n], axis=1)
         alive &= far >= distinct
     out: list[tuple[np.ndarray, int]] = []
+    def inliers(T: np.ndarray) -> np.ndarray:
+        inl = np.sum((B @ T[:3, :3].T + T[:3, 3] - A) ** 2, axis=1) < inlier_mm**2
+        if NA is not None:
+            inl &= np.sum((NB @ T[:3, :3].T) * NA, axis=1) > 0.5
+        return inl
+
     for i in picked:
         T = np.eye(4)
         T[:3, :3], T[:3, 3] = R[i], t[i]
         for _ in range(2):
-            inl = np.sum((B @ T[:3, :3].T + T[:3, 3] - A) ** 2, axis=1) < inlier_mm**2
+            inl = inliers(T)
             if inl.sum() < 3:
                 break
             try:
                 T = best_fit_transform(B[inl], A[inl])
             except RegistrationError:  # inliers on a line: keep the sampled estimate
                 break
-        n_in = int(np.sum(np.sum((B @ T[:3, :3].T + T[:3, 3] - A) ** 2, 1) < inlier_mm**2))
-        out.append((T, n_in))
+        out.append((T, int(inliers(T).sum())))
     out.sort(key=lambda h: -h[1])
     return out
 
@@ -172,8 +213,17 @@ def fgr_hypothesis(
     nb: np.ndarray,
     fb: np.ndarray,
     max_corr_mm: float,
+    seed: int = 0,
 ) -> np.ndarray | None:
-    """Fast Global Registration (Zhou et al. 2016, Open3D) ``T_a_b``, or None if it fails."""
+    """Fast Global Registration (Zhou et al. 2016, Open3D) ``T_a_b``, or None if it fails.
+
+    Open3D's FGR draws its tuple test from Open3D's *global* random engine, which is
+    seeded from ``std::random_device`` at start-up: unseeded, two processes (or two
+    calls) give different hypotheses (measured: 50-560 mm apart on the simulated
+    propeller pairs), and a pair that keeps the FGR hypothesis then differs from run to
+    run. We seed the engine with ``seed`` right before the call, under a lock so that
+    threads of one process do not draw from it in between.
+    """
 
     def cloud(p: np.ndarray, n: np.ndarray) -> o3d.geometry.PointCloud:
         pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(p))
@@ -188,9 +238,11 @@ def fgr_hypothesis(
     opt = o3d.pipelines.registration.FastGlobalRegistrationOption(
         maximum_correspondence_distance=max_corr_mm, iteration_number=64
     )
-    res = o3d.pipelines.registration.registration_fgr_based_on_feature_matching(
-        cloud(pb, nb), cloud(pa, na), feat(fb), feat(fa), opt
-    )
+    with _OPEN3D_RNG:
+        o3d.utility.random.seed(int(seed) % (1 << 31))
+        res = o3d.pipelines.registration.registration_fgr_based_on_feature_matching(
+            cloud(pb, nb), cloud(pa, na), feat(fb), feat(fa), opt
+        )
     T = np.asarray(res.transformation).copy()
     if not np.all(np.isfinite(T)) or abs(np.linalg.det(T[:3, :3]) - 1.0) > 1e-6:
         return None

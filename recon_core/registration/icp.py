@@ -24,6 +24,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from .joint import exp_se3
+from .verify import normals_agree
 
 
 def robust_weights(r: np.ndarray, scale: float, kernel: str) -> np.ndarray:
@@ -52,6 +53,8 @@ def icp_point_to_plane(
     damping: float = 1e-3,
     tree: cKDTree | None = None,
     tol: float = 1e-6,
+    source_normals: np.ndarray | None = None,
+    signed: bool = False,
 ) -> np.ndarray:
     """Refined ``T_target_source`` (4, 4) from ``T_init`` (module docstring).
 
@@ -63,6 +66,9 @@ def icp_point_to_plane(
         damping: mu of the LM term (0: plain Gauss-Newton).
         tree: a cKDTree of ``target`` to reuse across calls.
         tol: stop when the step moves the overlap's points by less than tol * rho.
+        source_normals: (M, 3) unit normals of ``source``; when given, pairs whose
+            normals differ by more than 60 degrees are dropped (up to sign unless
+            ``signed``: both views' normals face their scanners, see :mod:`.verify`).
     """
     tr = tree if tree is not None else cKDTree(target)
     T = np.asarray(T_init, dtype=np.float64).copy()
@@ -70,6 +76,9 @@ def icp_point_to_plane(
         p = source @ T[:3, :3].T + T[:3, 3]
         d, idx = tr.query(p, k=1, distance_upper_bound=max_dist_mm)
         ok = np.isfinite(d)
+        if source_normals is not None:
+            ok[ok] = normals_agree(source_normals[ok] @ T[:3, :3].T, target_normals[idx[ok]],
+                                   signed)
         if ok.sum() < 6:
             break
         q = target[idx[ok]]
@@ -102,3 +111,4 @@ def icp_point_to_plane(
         if np.linalg.norm(xi[:3]) * np.sqrt(rho2) + np.linalg.norm(xi[3:]) < tol * np.sqrt(rho2):
             break
     return T
+

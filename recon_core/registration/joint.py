@@ -31,8 +31,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import ProgressFn, invert_rigid, report_progress
-
-COS_NORMAL = 0.5
+from .verify import normals_agree
 
 
 def exp_se3(xi: np.ndarray) -> np.ndarray:
@@ -88,8 +87,13 @@ class JointResult:
     view_rmse_mm: np.ndarray  # (n,)
 
 
-def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None):
-    """Correspondences of world points on view j's planes: (mask, r, a (m, 6))."""
+def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=np.inf):
+    """Correspondences of world points on view j's planes: (mask, r (m,), normals (m, 3)
+    in the world). Pairs whose source lies more than ``tan_max`` from the target point
+    *along* its tangent plane are dropped: off the edge of the target's data, the plane
+    of its last point is extrapolated, and the curvature makes such residuals one-sided
+    (kappa d^2 / 2: 0.3 mm at 10 mm on the simulated hull's bilge), which drags nearly
+    free motions by millimetres."""
     p_j = src_w @ Tinv_j[:3, :3].T + Tinv_j[:3, 3]
     d, idx = tree_j.query(p_j, k=1, distance_upper_bound=max_d)
     ok = np.isfinite(d)
@@ -97,8 +101,13 @@ def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None):
         ok[ok] = ~bnd_j[idx[ok]]
     q = pts_j[idx[ok]]
     n = nrm_j[idx[ok]]
-    r = np.sum((p_j[ok] - q) * n, axis=1)
-    return ok, r, n @ R_j.T
+    dv = p_j[ok] - q
+    r = np.sum(dv * n, axis=1)
+    if np.isfinite(tan_max):
+        near = np.sum(dv * dv, axis=1) - r * r < tan_max * tan_max
+        ok[np.flatnonzero(ok)[~near]] = False
+        r, n, q = r[near], n[near], q[near]
+    return ok, r, n @ R_j.T, q @ R_j.T + (-R_j @ Tinv_j[:3, 3])
 
 
 def joint_refine(
@@ -117,6 +126,10 @@ def joint_refine(
     boundary: list[np.ndarray] | None = None,
     inlier_mm: float | None = None,
     sources: list[np.ndarray] | None = None,
+    signed: list[bool] | None = None,
+    damping: float = 1e-9,
+    objective: str = "symmetric",
+    accelerate: bool = True,
 ) -> JointResult:
     """Refine all poses jointly (module docstring); returns the new ``T_world_view``.
 
@@ -137,12 +150,20 @@ def joint_refine(
         sources: per view (M_k, 3) points to match instead of samples of ``points``
             (e.g. raw scan points: no voxel-grid quantisation on the source side);
             their normals and boundary flags are those of the nearest ``points``.
+        signed: per view, whether its normals face its scanner; a pair of two such
+            views matches only normals that agree in sign (:func:`.verify.normals_agree`:
+            the back of one surface never pairs with the front of the other, e.g. the
+            two sides of a hull's sharp bow), other pairs up to sign.
     """
     n = len(points)
     if not 0 <= ref < n:
         raise ParameterError("reference view out of range")
     rng = np.random.default_rng(seed)
+    sgn = [False] * n if signed is None else [bool(x) for x in signed]
     trees = [cKDTree(p) for p in points]
+    # the tangential reach of a target point: its spacing (median neighbour distance)
+    tan = [float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
+           for tr, p in zip(trees, points, strict=True)]
     bnd = boundary if boundary is not None else [np.zeros(p.shape[0], bool) for p in points]
     subs, sub_n = [], []
     for k in range(n):
@@ -169,47 +190,104 @@ def joint_refine(
     col = {k: c for c, k in enumerate(free)}
     max_d = float(max_dist_mm)
     scale = max_d / 3.0
+    # the sources of each pair direction that can match at all: within 2 max_dist of the
+    # target at the start (the poses move by far less during the refinement), so later
+    # iterations query only the overlap
+    cand = {}
+    for i, j in pairs:
+        for s, t in ((i, j), (j, i)):
+            D = invert_rigid(T[t]) @ T[s]
+            d, _ = trees[t].query(subs[s] @ D[:3, :3].T + D[:3, 3], k=1,
+                                  distance_upper_bound=2.0 * max_d)
+            cand[s, t] = np.flatnonzero(np.isfinite(d))
     converged = False
     it = 0
+    prev = None  # the last raw step, rotations scaled by the radius (acceleration test)
+    # each free view's centroid (relative to the centre) and radius: how far a step moves it
+    cen_k = np.array([T[k][:3, :3] @ subs[k].mean(0) + T[k][:3, 3] - centre for k in free])
+    rad_k = np.array([float(np.linalg.norm(subs[k] - subs[k].mean(0), axis=1).max())
+                      for k in free])
+    wscale = np.tile(np.r_[radius, radius, radius, 1.0, 1.0, 1.0], len(free))
     for it in range(1, iterations + 1):
         H = np.zeros((6 * n, 6 * n))
         g = np.zeros(6 * n)
         all_r = []
         src_w = [subs[k] @ T[k][:3, :3].T + T[k][:3, 3] for k in range(n)]
         nrm_w = [sub_n[k] @ T[k][:3, :3].T for k in range(n)]
+        matches = []
         for i, j in pairs:
             for s, t in ((i, j), (j, i)):
+                c = cand[s, t]
                 Tinv = invert_rigid(T[t])
-                ok, r, n_w = _match(src_w[s], trees[t], points[t], normals[t], Tinv,
-                                    T[t][:3, :3], max_d, bnd[t])
-                compat = np.abs(np.sum(nrm_w[s][ok] * n_w, 1)) > COS_NORMAL
-                r, n_w = r[compat], n_w[compat]
-                p_w = src_w[s][ok][compat] - centre
-                if r.size < 6:
-                    continue
-                w = _weights(r, scale, kernel)
+                ok, r, n_w, q_w = _match(src_w[s][c], trees[t], points[t], normals[t], Tinv,
+                                         T[t][:3, :3], max_d, bnd[t], tan[t])
+                n_s = nrm_w[s][c][ok]
+                compat = normals_agree(n_s, n_w, sgn[s] and sgn[t])
+                if compat.sum() >= 6:
+                    matches.append((s, t, r[compat], n_w[compat], src_w[s][c][ok][compat] - centre,
+                                    n_s[compat], q_w[compat] - centre))
+        if it == 1 and matches:  # the first scale from the data too (Zhang 1994)
+            r0 = np.concatenate([m[2] for m in matches])
+            scale = max(1.4826 * float(np.median(np.abs(r0 - np.median(r0)))),
+                        1e-3 * min_dist_mm)
+        for s, t, r, n_w, p_w, n_s, q_w in matches:
+            si, ti = slice(6 * s, 6 * s + 6), slice(6 * t, 6 * t + 6)
+            if objective == "symmetric":
+                # Rusinkiewicz (2019): residual along the mean normal, both views move
+                n_s = n_s * np.sign(np.sum(n_s * n_w, axis=1))[:, None]
+                m = n_s + n_w
+                m /= np.maximum(np.linalg.norm(m, axis=1), 1e-12)[:, None]
+                dpq = p_w - q_w
+                r = np.sum(dpq * m, axis=1)
+                a = np.hstack([np.cross(p_w, m) + np.cross(n_s, dpq), m])
+                b_t = np.hstack([np.cross(q_w, m) - np.cross(n_w, dpq), m])
+            else:
                 a = np.hstack([np.cross(p_w, n_w), n_w])
-                aw = a * w[:, None]
-                A = aw.T @ a
-                b = aw.T @ r
-                si, ti = slice(6 * s, 6 * s + 6), slice(6 * t, 6 * t + 6)
-                H[si, si] += A
-                H[ti, ti] += A
-                H[si, ti] -= A
-                H[ti, si] -= A
-                g[si] += b
-                g[ti] -= b
-                all_r.append(r)
+                b_t = a
+            w = _weights(r, scale, kernel)
+            aw = a * w[:, None]
+            bw = b_t * w[:, None]
+            H[si, si] += aw.T @ a
+            H[ti, ti] += bw.T @ b_t
+            H[si, ti] -= aw.T @ b_t
+            H[ti, si] -= bw.T @ a
+            g[si] += aw.T @ r
+            g[ti] -= bw.T @ r
+            all_r.append(r)
         if not all_r:
             break
         r_all = np.concatenate(all_r)
         idx = np.concatenate([np.arange(6 * k, 6 * k + 6) for k in free])
         Hf = H[np.ix_(idx, idx)]
-        damp = 1e-9 * max(np.trace(Hf) / max(Hf.shape[0], 1), 1e-30)
+        dg = np.diag(Hf).copy()
+        D = damping * np.maximum(dg, 1e-12 * max(float(dg.max()), 1e-300))
         try:
-            xi = np.linalg.solve(Hf + damp * np.eye(Hf.shape[0]), -g[idx])
+            xi = np.linalg.solve(Hf + np.diag(D), -g[idx])
         except np.linalg.LinAlgError:
             break
+        # trust region: no view moves by more than half the correspondence distance in
+        # one step (beyond it the step's correspondences say nothing; a nearly free
+        # motion would otherwise jump by metres on a small gradient)
+        # Besl & McKay (1992, section IV-C) acceleration: when two successive steps point
+        # the same way and shrink geometrically (ratio rho), the remaining steps sum to
+        # about xi / (1 - rho); take that at once (at most 10 x). Along nearly free
+        # motions (a hull strake's slide, a propeller's screw) re-matching otherwise
+        # creeps there over dozens of iterations.
+        xw = xi * wscale
+        if accelerate and prev is not None:
+            cos = float(xw @ prev) / max(float(np.linalg.norm(xw) * np.linalg.norm(prev)), 1e-300)
+            rho = float(np.linalg.norm(xw) / max(np.linalg.norm(prev), 1e-300))
+            prev = xw
+            if cos > 0.95 and rho < 0.97:
+                xi = xi * min(1.0 / (1.0 - rho), 10.0)
+                prev = None  # the next step starts a new sequence
+        else:
+            prev = xw
+        xs = xi.reshape(-1, 6)
+        moves = np.linalg.norm(xs[:, :3], axis=1) * rad_k + np.linalg.norm(
+            xs[:, 3:] + np.cross(xs[:, :3], cen_k), axis=1)
+        if moves.size and float(moves.max()) > 0.5 * max_d:
+            xi = xi * (0.5 * max_d / float(moves.max()))
         step = 0.0
         for k in free:
             x = xi[6 * col[k] : 6 * col[k] + 6]
@@ -223,15 +301,17 @@ def joint_refine(
         scale = max(1.4826 * mad, 1e-3 * min_dist_mm)
         max_d = max(min_dist_mm, min(max_d, 3.0 * 4.685 * scale))
         report_progress(progress, it / iterations, f"joint refinement step {it}, {step:.2e} mm")
-        if step < 1e-4 * scale:
+        if step < 1e-2 * scale:  # the views move by a hundredth of the noise
             converged = True
             break
     stats, fit, rmse = _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d,
-                                    scale if inlier_mm is None else inlier_mm / 3.0, bnd)
+                                    scale if inlier_mm is None else inlier_mm / 3.0, bnd, sgn,
+                                    cand, tan)
     return JointResult(tuple(T), converged, it, scale, stats, fit, rmse)
 
 
-def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bnd):
+def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bnd, sgn, cand,
+                 tan):
     n = len(points)
     matched = [np.zeros(s.shape[0], dtype=bool) for s in subs]
     sq = np.zeros(n)
@@ -241,13 +321,14 @@ def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bn
     for i, j in pairs:
         fr, rs, m = [], [], 0
         for s, t in ((i, j), (j, i)):
-            src = subs[s] @ T[s][:3, :3].T + T[s][:3, 3]
+            c = cand[s, t]
+            src = subs[s][c] @ T[s][:3, :3].T + T[s][:3, 3]
             Tinv = invert_rigid(T[t])
-            ok, r, n_w = _match(src, trees[t], points[t], normals[t], Tinv, T[t][:3, :3],
-                                max_d, bnd[t])
-            nrm = sub_n[s] @ T[s][:3, :3].T
-            good = (np.abs(np.sum(nrm[ok] * n_w, 1)) > COS_NORMAL) & (np.abs(r) < inl)
-            sel = np.flatnonzero(ok)[good]
+            ok, r, n_w, _ = _match(src, trees[t], points[t], normals[t], Tinv, T[t][:3, :3],
+                                   max_d, bnd[t], tan[t])
+            nrm = sub_n[s][c] @ T[s][:3, :3].T
+            good = normals_agree(nrm[ok], n_w, sgn[s] and sgn[t]) & (np.abs(r) < inl)
+            sel = c[np.flatnonzero(ok)[good]]
             matched[s][sel] = True
             fr.append(sel.size / max(subs[s].shape[0], 1))
             rs.append(r[good])

@@ -29,10 +29,9 @@ from ..params.registration import RegistrationParams
 from ..types import ProgressFn, View, invert_rigid, report_progress, transform_points
 from .confidence import pair_confidence
 from .features import PreparedView, choose_voxel_sizes, prepare_view
-from .graph import GraphSelection, search_configurations
-from .joint import joint_refine
+from .graph import search_configurations
 from .pairwise import PairResult, register_pair
-from .posegraph import optimise_pose_graph
+from .refine import Support, finish_selection, probe, start_selection
 from .results import MultiViewResult, PairRegistration, ViewRegistration
 
 
@@ -65,65 +64,6 @@ def candidate_pairs(
     return sorted({(min(i, int(j)), max(i, int(j))) for i in range(n) for j in nb[i, 1:]})
 
 
-def _probe(p: PreparedView, m: int = 300) -> np.ndarray:
-    pts = p.points[-1]
-    return pts[:: max(1, pts.shape[0] // m)]
-
-
-class _Support:
-    """Support of a graph selection: sum over views of the share of their probe points
-    that lie on another view of their component (plane distance < v0 / 2, normals within
-    60 degrees), see :func:`.graph.search_configurations`."""
-
-    def __init__(self, prepared: list[PreparedView], v0: float) -> None:
-        self.p = prepared
-        self.v0 = v0
-        self.trees = [cKDTree(p.points[-1]) for p in prepared]
-        self.probe_idx = [np.arange(0, p.points[-1].shape[0], max(1, p.points[-1].shape[0] // 300))
-                          for p in prepared]
-
-    def __call__(self, sel: GraphSelection) -> float:
-        total = 0.0
-        for k, pk in enumerate(self.p):
-            c = sel.component[k]
-            if c < 0:
-                continue
-            ii = self.probe_idx[k]
-            pts, nrm = pk.points[-1][ii], pk.normals[-1][ii]
-            on = np.zeros(ii.size, dtype=bool)
-            for m in np.flatnonzero(sel.component == c):
-                if m == k:
-                    continue
-                D = invert_rigid(sel.T_root_view[m]) @ sel.T_root_view[k]
-                q = pts @ D[:3, :3].T + D[:3, 3]
-                d, idx = self.trees[m].query(q, k=1, distance_upper_bound=2.0 * self.v0)
-                ok = np.isfinite(d)
-                pm, nm = self.p[m].points[-1], self.p[m].normals[-1]
-                j = idx[ok]
-                good = (np.abs(np.sum((q[ok] - pm[j]) * nm[j], 1)) < 0.5 * self.v0) & (
-                    np.abs(np.sum((nrm[ok] @ D[:3, :3].T) * nm[j], 1)) > 0.5)
-                on[np.flatnonzero(ok)[good]] = True
-            total += float(on.mean())
-        return total
-
-
-def _overlapping(prepared, T, members, dist) -> list[tuple[int, int]]:
-    """Pairs among ``members`` whose fine probes lie on each other at poses T."""
-    trees = {k: cKDTree(prepared[k].points[-1]) for k in members}
-    out = []
-    for a, i in enumerate(members):
-        for j in members[a + 1:]:
-            fr = 0.0
-            for s, t in ((i, j), (j, i)):
-                D = invert_rigid(T[t]) @ T[s]
-                d, _ = trees[t].query(transform_points(D, _probe(prepared[s])), k=1,
-                                      distance_upper_bound=dist)
-                fr = max(fr, float(np.isfinite(d).mean()))
-            if fr >= 0.05:
-                out.append((i, j))
-    return out
-
-
 def solve_multiview(
     n_views: int,
     pair_results: list[PairResult],
@@ -149,8 +89,8 @@ def solve_multiview(
         if not (0 <= pr.i < n_views and 0 <= pr.j < n_views) or pr.i == pr.j:
             raise ParameterError(f"pair result with bad indices ({pr.i}, {pr.j})")
         for h_idx, h in enumerate(pr.alternatives):
-            if h.overlap < prm.min_overlap:
-                continue
+            if h.overlap < prm.min_overlap or h.quality < 0.5 * prm.min_overlap:
+                continue  # too small, or contradicted by near misses (verify.evaluate)
             if pr.i < pr.j:
                 cands.append((h.quality, pr.i, pr.j, h_idx, h.T_a_b, h.information))
             else:  # store as (j, i): invert the transform, move the information
@@ -159,19 +99,19 @@ def solve_multiview(
                 cands.append((h.quality, pr.j, pr.i, h_idx, Ti, Ad.T @ h.information @ Ad))
     v0 = max(p.voxels_mm[0] for p in prepared)
     vf = max(p.voxels_mm[-1] for p in prepared)
-    probes = [_probe(p) for p in prepared]
-    support = _Support(prepared, v0)
+    probes = [probe(p) for p in prepared]
+    support = Support(prepared, v0)
     configs = search_configurations(n_views, cands, probes, 2.0 * v0, support)[:2]
     t1 = time.perf_counter()
     inlier_mm = 2.5 * float(np.median([p.noise_mm for p in prepared]))
     best = None
-    for k_cfg, (_, sel) in enumerate(configs):
-        out = _refine_selection(sel, prepared, prm, hints, v0, vf, inlier_mm)
-        score = float(np.sum(out[3].view_fitness)) if out[3] is not None else 0.0
-        if best is None or score > best[0] * 1.01:
-            best = (score, out)
-        report_progress(progress, 0.9 * (k_cfg + 1) / len(configs), "joint refinement")
-    T, members, reasons, jr, ref = best[1]
+    for k_cfg, (_, sel) in enumerate(configs):  # the selections compared after pass 1
+        st = start_selection(sel, prepared, prm, hints, v0, vf, inlier_mm)
+        if best is None or st.score > best.score * 1.01:
+            best = st
+        report_progress(progress, 0.5 * (k_cfg + 1) / len(configs), "joint refinement")
+    T, members, reasons, jr, ref = finish_selection(best, prepared, prm, hints, v0, vf,
+                                                    inlier_mm)
     report_progress(progress, 1.0, "joint refinement done")
     t3 = time.perf_counter()
     views_out = []
@@ -190,57 +130,6 @@ def solve_multiview(
     timings = {"graph_s": t1 - t0, "refine_s": t3 - t1}
     return MultiViewResult(tuple(views_out), tuple(pairs_out), ref, tuple(warnings), timings,
                            (v0, vf))
-
-
-def _refine_selection(sel: GraphSelection, prepared, prm, hints, v0, vf, inlier_mm):
-    """Poses of one graph selection: main component, pose graph, joint refinement.
-
-    Returns (T_world_view list, members, failure reasons, JointResult | None, ref).
-    """
-    n_views = len(prepared)
-    labels = sel.component
-    comps = [c for c in np.unique(labels) if c >= 0]
-    if not comps:
-        raise RegistrationError("no pair of views has a verified overlap: nothing registers")
-    sizes = {c: int(np.sum(labels == c)) for c in comps}
-    main = max(comps, key=lambda c: (sizes[c], -int(np.flatnonzero(labels == c)[0])))
-    members = [int(k) for k in np.flatnonzero(labels == main)]
-    ref = members[0]
-    base = np.asarray(hints[ref], dtype=np.float64) if hints is not None else np.eye(4)
-    inv_root_ref = invert_rigid(sel.T_root_view[ref])
-    T = [base @ inv_root_ref @ sel.T_root_view[k] if k in members else np.eye(4)
-         for k in range(n_views)]
-    edges = [e for e in sel.edges if labels[e.i] == main]
-    if prm.pose_graph and len(members) > 2:
-        T = optimise_pose_graph(T, edges, ref, 2.0 * v0)
-    reasons = {k: "no verified overlap with the registered views" for k in range(n_views)
-               if k not in members}
-    jr = None
-    pts = [p.points[-1] for p in prepared]
-    nrm = [p.normals[-1] for p in prepared]
-    bnd = [p.boundary for p in prepared]
-    for _ in range(2):
-        pairs = _overlapping(prepared, T, members, 2.0 * vf)
-        if prm.joint_iterations > 0 and pairs:
-            # pass 1 on every pair that touches; pass 2 only on pairs whose verified
-            # overlap is real (thin overlaps are silhouettes and grazing data)
-            jr = joint_refine(pts, nrm, T, pairs, ref, v0, 1.5 * vf,
-                              max(prm.joint_iterations // 2, 1), prm.robust_kernel,
-                              prm.joint_samples_per_view, None, prm.seed, bnd, inlier_mm)
-            strong = [(s.i, s.j) for s in jr.pairs if s.overlap >= prm.joint_min_overlap]
-            if strong:
-                jr = joint_refine(pts, nrm, list(jr.T_world_view), strong, ref, 3.0 * vf,
-                                  1.5 * vf, prm.joint_iterations, prm.robust_kernel,
-                                  prm.joint_samples_per_view, None, prm.seed, bnd, inlier_mm)
-            T = list(jr.T_world_view)
-        low = [k for k in members if jr is not None and k != ref
-               and jr.view_fitness[k] < prm.fail_fitness]
-        if not low:
-            break
-        for k in low:
-            reasons[k] = f"fitness {jr.view_fitness[k]:.3f} < {prm.fail_fitness} after refinement"
-            members.remove(k)
-    return T, members, reasons, jr, ref
 
 
 def _adjoint(T: np.ndarray) -> np.ndarray:

@@ -40,7 +40,7 @@ from .global_ import (
 from .icp import icp_point_to_plane
 from .joint import joint_refine
 from .svd_icp import icp_point_to_point
-from .verify import evaluate
+from .verify import evaluate, normals_agree
 
 _reg = o3d.pipelines.registration
 
@@ -145,6 +145,7 @@ def icp_refine(
     scale_mm: float | None = None,
     max_iter: int = 30,
     tree: cKDTree | None = None,
+    signed: bool = False,
 ) -> np.ndarray:
     """One ICP run of b onto a from ``T_a_b``; returns the refined ``T_a_b``.
 
@@ -156,7 +157,7 @@ def icp_refine(
         return icp_point_to_point(pb, pa, T_a_b, max_dist_mm, max_iter, 1e-7).T_target_source
     if method == "point_to_plane":
         return icp_point_to_plane(pa, na, pb, T_a_b, max_dist_mm, max_iter, kernel, scale_mm,
-                                  1e-3, tree)
+                                  1e-3, tree, source_normals=nb, signed=signed)
     crit = _reg.ICPConvergenceCriteria(1e-7, 1e-7, max_iter)
     if method == "open3d_point_to_plane":
         est = _reg.TransformationEstimationPointToPlane(
@@ -180,13 +181,14 @@ def _polish(a: PreparedView, b: PreparedView, sc: tuple, noise: float) -> tuple:
     slides); matching both ways with plain Gauss-Newton steps removes that bias.
     """
     v = max(a.voxels_mm[-1], b.voxels_mm[-1])
+    sg = a.signed and b.signed
     jr = joint_refine([a.points[-1], b.points[-1]], [a.normals[-1], b.normals[-1]],
                       [np.eye(4), sc[4]], [(0, 1)], 0, 3.0 * v, 1.5 * v, 15, "tukey", 20000,
-                      None, 0, [a.boundary, b.boundary])
+                      None, 0, [a.boundary, b.boundary], signed=[sg, sg])
     T = jr.T_world_view[1]
     fit, ov, rmse, info, qual = evaluate(a.points[-1], a.normals[-1], b.points[-1],
                                          b.normals[-1], T, max(1.5 * v, 3.0 * noise), None, None,
-                                         max(v / 4.0, 3.0 * noise), max(noise, v / 8.0))
+                                         max(v / 4.0, 3.0 * noise), max(noise, v / 8.0), sg)
     return (qual, fit, rmse, info, T, sc[5], ov)
 
 
@@ -199,14 +201,16 @@ def _verify_level(a, b, lvl, hyps, noise, method, kernel, tree_a=None) -> list:
     max_d = max(2.0 * v, 4.0 * noise)
     scale = max(noise, v / 4.0) if lvl > 0 else None
     cap = 800 if lvl == 0 else 3000  # ICP sources: the scores use every point
-    pb_icp = pb if pb.shape[0] <= cap else pb[:: int(np.ceil(pb.shape[0] / cap))]
+    stride = max(1, int(np.ceil(pb.shape[0] / cap)))
+    pb_icp, nb_icp = pb[::stride], nb[::stride]
+    sg = a.signed and b.signed
     scored = []
     for T, origin in hyps:
-        T2 = icp_refine(pa, na, pb_icp, None, T, max_d, method, kernel, scale,
-                        12 if lvl else 8, tree_a)
+        T2 = icp_refine(pa, na, pb_icp, nb_icp, T, max_d, method, kernel, scale,
+                        12 if lvl else 8, tree_a, sg)
         fit, ov, rmse, info, qual = evaluate(pa, na, pb, nb, T2, max(1.5 * v, 3.0 * noise),
                                              tree_a, tree_b, max(v / 4.0, 3.0 * noise),
-                                             max(noise, v / 8.0))
+                                             max(noise, v / 8.0), sg)
         scored.append((qual, fit, rmse, info, T2, origin, ov))
     scored.sort(key=lambda s: -s[0])
     return scored
@@ -237,18 +241,19 @@ def _hypotheses(a: PreparedView, b: PreparedView, n_samples: int, top_k: int,
     v = a.voxels_mm[0]
     corr, mutual = feature_correspondences(a.fpfh, b.fpfh)
     found = ransac_hypotheses(
-        a.points[0], b.points[0], corr, 1.5 * v, n_samples, top_k, mutual=mutual, seed=seed
+        a.points[0], b.points[0], corr, 1.5 * v, n_samples, top_k, mutual=mutual, seed=seed,
+        normals=(a.normals[0], b.normals[0]) if a.signed and b.signed else None,
     )
     return [(T, "ransac") for T, _ in found]
 
 
 def _fallback_hypotheses(a: PreparedView, b: PreparedView, use_fgr: bool,
-                         use_pca: bool) -> list[tuple[np.ndarray, str]]:
+                         use_pca: bool, seed: int = 0) -> list[tuple[np.ndarray, str]]:
     v = a.voxels_mm[0]
     hyps = []
     if use_fgr:
         T = fgr_hypothesis(
-            a.points[0], a.normals[0], a.fpfh, b.points[0], b.normals[0], b.fpfh, 3.0 * v
+            a.points[0], a.normals[0], a.fpfh, b.points[0], b.normals[0], b.fpfh, 3.0 * v, seed
         )
         if T is not None:
             hyps.append((T, "fgr"))
@@ -261,13 +266,17 @@ def _screen(a: PreparedView, b: PreparedView, hyps, tree_a: cKDTree, n_best: int
     """Short ICP on a thinned source for every hypothesis; the n_best by inlier share."""
     v = max(a.voxels_mm[0], b.voxels_mm[0])
     pb = b.points[0]
-    sub = pb[:: max(1, int(np.ceil(pb.shape[0] / 400)))]
+    stride = max(1, int(np.ceil(pb.shape[0] / 400)))
+    sub, sub_n = pb[::stride], b.normals[0][::stride]
+    sg = a.signed and b.signed
     scored = []
     for T, origin in hyps:
         T2 = icp_point_to_plane(a.points[0], a.normals[0], sub, T, 2.0 * v, 5, "tukey", v / 4.0,
-                                1e-3, tree_a)
-        d, _ = tree_a.query(sub @ T2[:3, :3].T + T2[:3, 3], k=1, distance_upper_bound=v)
-        scored.append((float(np.isfinite(d).mean()), T2, origin))
+                                1e-3, tree_a, source_normals=sub_n, signed=sg)
+        d, idx = tree_a.query(sub @ T2[:3, :3].T + T2[:3, 3], k=1, distance_upper_bound=v)
+        ok = np.isfinite(d)
+        ok[ok] = normals_agree(sub_n[ok] @ T2[:3, :3].T, a.normals[0][idx[ok]], sg)
+        scored.append((float(ok.mean()), T2, origin))
     scored.sort(key=lambda s: -s[0])
     return [(T, o) for _, T, o in scored[:n_best]]
 
@@ -322,7 +331,7 @@ def register_pair(
     if T_init is None and (not scored or scored[0][0] < QUALITY_TRIGGER):
         # FPFH found nothing convincing (smooth hull, symmetric part): add FGR and the
         # principal-axes hypotheses, screen and verify them too
-        extra = _fallback_hypotheses(a, b, use_fgr, use_pca)
+        extra = _fallback_hypotheses(a, b, use_fgr, use_pca, seed)
         n_tried += len(extra)
         extra = _screen(a, b, extra, tree0, screen) if len(extra) > screen else extra
         scored = sorted(scored + _verify_level(a, b, 0, extra, noise, method, kernel, tree0),

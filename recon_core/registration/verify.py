@@ -5,7 +5,18 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-COS_NORMAL = 0.5  # normals within 60 degrees (unsigned: orientation may differ per view)
+COS_NORMAL = 0.5  # normals within 60 degrees
+
+
+def normals_agree(n_a: np.ndarray, n_b: np.ndarray, signed: bool) -> np.ndarray:
+    """(N,) bool: row-wise normals within 60 degrees; without ``signed``, up to sign.
+
+    Signed is right when both views' normals face their scanners (:mod:`.scanner`):
+    two scans of one surface point see it from the same side. Unsigned keeps views
+    whose orientation is a guess (propagation) from losing true correspondences.
+    """
+    c = np.sum(n_a * n_b, axis=1)
+    return c > COS_NORMAL if signed else np.abs(c) > COS_NORMAL
 
 
 def evaluate(
@@ -19,6 +30,7 @@ def evaluate(
     tree_b: cKDTree | None = None,
     plane_mm: float | None = None,
     sigma_mm: float | None = None,
+    signed: bool = False,
 ) -> tuple[float, float, float, np.ndarray, float]:
     """(fitness_b, overlap, RMSE, information (6, 6), quality) of an alignment.
 
@@ -28,14 +40,26 @@ def evaluate(
     share of the smaller view that lies on the other). *Quality* weighs each inlier by
     Tukey's biweight of its plane distance with c = 3 ``sigma_mm`` (the noise level),
     so that a loose fit (a wrong blade, a twin that only roughly matches) counts far
-    less than a tight one with the same overlap.
+    less than a tight one with the same overlap, and **subtracts one for every near
+    miss**: a point within ``dist_mm`` of the other view, normals agreeing, but more
+    than 3 ``sigma_mm`` off its plane. Where two scans of one surface overlap, they
+    coincide to within the noise; a wrong placement that lays a surface parallel to
+    another at a few noise levels (a propeller flipped about a radial axis, which maps
+    the blades onto themselves but for rake, skew and the leading / trailing edge
+    asymmetry: 30-60 % near misses against 2-10 % for the right placement, measured
+    on the simulated propellers) is contradicted by those points, not supported.
+    This is the near-surface form of the visibility-consistency tests of Huber &
+    Hebert (2003, "Fully automatic registration of multiple 3D data sets", section 4).
+    ``signed`` (both views' normals face their scanners): normals must agree in sign
+    too, so that a match laying the back of one surface against the front of the
+    other loses its support (:func:`normals_agree`).
     """
     plane = dist_mm if plane_mm is None else plane_mm
     sig = plane / 3.0 if sigma_mm is None else sigma_mm
 
-    def quality(res: np.ndarray, n_all: int) -> float:
+    def quality(res: np.ndarray, n_miss: int, n_all: int) -> float:
         u = np.minimum(np.abs(res) / (3.0 * sig), 1.0)
-        return float(np.sum((1.0 - u**2) ** 2) / max(n_all, 1))
+        return float((np.sum((1.0 - u**2) ** 2) - n_miss) / max(n_all, 1))
 
     R, t = T_a_b[:3, :3], T_a_b[:3, 3]
     pb_a = pb @ R.T + t
@@ -44,9 +68,10 @@ def evaluate(
     d, ia = ta.query(pb_a, k=1, distance_upper_bound=dist_mm)
     ok = np.isfinite(d)
     ia_ok = ia[ok]
-    ok[ok] = (np.abs(np.sum(nb_a[ok] * na[ia_ok], 1)) > COS_NORMAL) & (
-        np.abs(np.sum((pb_a[ok] - pa[ia_ok]) * na[ia_ok], 1)) < plane
-    )
+    agree = normals_agree(nb_a[ok], na[ia_ok], signed)
+    res_ok = np.abs(np.sum((pb_a[ok] - pa[ia_ok]) * na[ia_ok], 1))
+    miss = int(np.sum(agree & (res_ok > 3.0 * sig)))
+    ok[ok] = agree & (res_ok < plane)
     fit_b = float(ok.mean())
     q, n = pa[ia[ok]], na[ia[ok]]
     r = np.sum((pb_a[ok] - q) * n, 1)
@@ -59,9 +84,11 @@ def evaluate(
     d2, ib = tb.query(pa_b, k=1, distance_upper_bound=dist_mm)
     ok2 = np.isfinite(d2)
     ib_ok = ib[ok2]
-    ok2[ok2] = (np.abs(np.sum((na[ok2] @ R) * nb[ib_ok], 1)) > COS_NORMAL) & (
-        np.abs(np.sum((pa_b[ok2] - pb[ib_ok]) * nb[ib_ok], 1)) < plane
-    )
+    agree2 = normals_agree(na[ok2] @ R, nb[ib_ok], signed)
+    res2 = np.abs(np.sum((pa_b[ok2] - pb[ib_ok]) * nb[ib_ok], 1))
+    miss2 = int(np.sum(agree2 & (res2 > 3.0 * sig)))
+    ok2[ok2] = agree2 & (res2 < plane)
     r2 = np.sum((pa_b[ok2] - pb[ib[ok2]]) * nb[ib[ok2]], 1)
     overlap = max(fit_b, float(ok2.mean()))
-    return fit_b, overlap, rmse, info, max(quality(r, pb.shape[0]), quality(r2, pa.shape[0]))
+    return fit_b, overlap, rmse, info, max(quality(r, miss, pb.shape[0]),
+                                           quality(r2, miss2, pa.shape[0]))

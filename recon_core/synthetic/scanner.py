@@ -23,7 +23,9 @@ Model (what a phase-shift / time-of-flight TLS does, simplified):
    expressed in the view's own frame: a seeded random rigid frame (rotation uniform on
    SO(3); origin at the scanner, as a real scanner's own frame has it, or with
    ``scanner_at_origin=False`` a random translation of the order of the object size) or
-   the scanner frame (origin at the station, axes of the world).
+   the scanner frame (origin at the station, axes of the world). The station in the
+   view's frame is ``view.meta["scanner_position_mm"]`` (the origin unless
+   ``scanner_at_origin=False``), which registration and filtering orient normals to.
 
 Rotation sampling: a normalised 4-D Gaussian quaternion (Muller 1959), uniform on SO(3).
 
@@ -349,6 +351,8 @@ def simulate_scans(
                 "n_outliers": n_out,
                 "refine_dropped": dropped,
                 "seed": int(seed),
+                # the station in the view's own frame (the origin with scanner_at_origin)
+                "scanner_position_mm": [float(c) for c in (station - trans) @ R],
             },
         )
         scans.append(SimulatedScan(view=view, T_world_view=T_wv, outlier_mask=mask,

@@ -1,0 +1,254 @@
+"""Poses of one view-graph selection: pose graph, joint refinement, placement support.
+
+The last step of the multi-view method (:mod:`.multiview`, step 4), for one
+cycle-consistent selection of pair hypotheses (:mod:`.graph`):
+
+1. the *main component* (most views; ties to the lowest view index), its spanning tree
+   composed into poses and smoothed by the pose graph (:mod:`.posegraph`);
+2. the joint point-to-plane least squares of :mod:`.joint` in two passes: every pair
+   whose fine probes touch (within a coarse voxel), from the coarse voxel down, on a
+   quarter of the samples; then the pairs whose verified overlap is real
+   (``joint_min_overlap``) on all the fine points, to convergence;
+3. **placement support**: at the final poses, the views must be linked to each other
+   by pairs with a real overlap (the pass-2 pairs). A view whose share of points on
+   other views is below ``fail_fitness``, or that hangs on no such pair, or a group
+   of views linked among themselves but not to the rest (the pair hypotheses that
+   joined it were not confirmed at the fine level), is **failed and left out**; the
+   largest linked group stays (ties: the one holding the lowest view index) and is
+   refined again without the others. A group placed where nothing confirms it is
+   never merged silently.
+
+:class:`Support` scores a selection for :func:`.graph.search_configurations`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from ..errors import RegistrationError
+from ..types import invert_rigid, transform_points
+from .features import PreparedView
+from .graph import GraphSelection
+from .joint import JointResult, joint_refine
+from .posegraph import optimise_pose_graph
+from .verify import normals_agree
+
+#: confirmed correspondences that keep a pair of scanner-facing views in the final pass
+MIN_SIGNED_CORR = 50
+
+
+def probe(p: PreparedView, m: int = 300) -> np.ndarray:
+    """About m fine points of a view, evenly strided (in scan / voxel order)."""
+    pts = p.points[-1]
+    return pts[:: max(1, pts.shape[0] // m)]
+
+
+class Support:
+    """Support of a graph selection: sum over views of the share of their probe points
+    that lie on another view of their component (plane distance < v0 / 2, normals within
+    60 degrees, in sign where both views face their scanners), see
+    :func:`.graph.search_configurations`."""
+
+    def __init__(self, prepared: list[PreparedView], v0: float) -> None:
+        self.p = prepared
+        self.v0 = v0
+        self.trees = [cKDTree(p.points[-1]) for p in prepared]
+        self.probe_idx = [np.arange(0, p.points[-1].shape[0], max(1, p.points[-1].shape[0] // 300))
+                          for p in prepared]
+
+    def __call__(self, sel: GraphSelection) -> float:
+        total = 0.0
+        for k, pk in enumerate(self.p):
+            c = sel.component[k]
+            if c < 0:
+                continue
+            ii = self.probe_idx[k]
+            pts, nrm = pk.points[-1][ii], pk.normals[-1][ii]
+            on = np.zeros(ii.size, dtype=bool)
+            for m in np.flatnonzero(sel.component == c):
+                if m == k:
+                    continue
+                D = invert_rigid(sel.T_root_view[m]) @ sel.T_root_view[k]
+                q = pts @ D[:3, :3].T + D[:3, 3]
+                d, idx = self.trees[m].query(q, k=1, distance_upper_bound=2.0 * self.v0)
+                ok = np.isfinite(d)
+                pm, nm = self.p[m].points[-1], self.p[m].normals[-1]
+                j = idx[ok]
+                good = (np.abs(np.sum((q[ok] - pm[j]) * nm[j], 1)) < 0.5 * self.v0) & (
+                    normals_agree(nrm[ok] @ D[:3, :3].T, nm[j], pk.signed and self.p[m].signed))
+                on[np.flatnonzero(ok)[good]] = True
+            total += float(on.mean())
+        return total
+
+
+def overlapping(prepared, T, members, dist) -> list[tuple[int, int]]:
+    """Pairs among ``members`` whose fine probes lie within ``dist`` of each other at
+    poses T (at least 5 % of either view's probes)."""
+    trees = {k: cKDTree(prepared[k].points[-1]) for k in members}
+    out = []
+    for a, i in enumerate(members):
+        for j in members[a + 1:]:
+            fr = 0.0
+            for s, t in ((i, j), (j, i)):
+                D = invert_rigid(T[t]) @ T[s]
+                d, _ = trees[t].query(transform_points(D, probe(prepared[s])), k=1,
+                                      distance_upper_bound=dist)
+                fr = max(fr, float(np.isfinite(d).mean()))
+            if fr >= 0.05:
+                out.append((i, j))
+    return out
+
+
+def _linked_groups(members: list[int], pairs: list[tuple[int, int]]) -> list[list[int]]:
+    """Connected components of ``members`` under ``pairs`` (union-find), largest first,
+    ties to the group holding the lowest view index."""
+    parent = {k: k for k in members}
+
+    def find(k: int) -> int:
+        while parent[k] != k:
+            parent[k] = parent[parent[k]]
+            k = parent[k]
+        return k
+
+    for i, j in pairs:
+        if i in parent and j in parent:
+            parent[find(i)] = find(j)
+    groups: dict[int, list[int]] = {}
+    for k in members:
+        groups.setdefault(find(k), []).append(k)
+    return sorted(groups.values(), key=lambda g: (-len(g), min(g)))
+
+
+class _Arrays:
+    """The fine level of every view, as the joint step takes it."""
+
+    def __init__(self, prepared: list[PreparedView]) -> None:
+        self.pts = [p.points[-1] for p in prepared]
+        self.nrm = [p.normals[-1] for p in prepared]
+        self.bnd = [p.boundary for p in prepared]
+        self.sgn = [p.signed for p in prepared]
+
+
+def _first_pass(prepared, arr, T, members, ref, prm, v0, vf, inlier_mm) -> JointResult | None:
+    """Pass 1 of step 2 (module docstring); None when no two members touch."""
+    pairs = overlapping(prepared, T, members, max(2.0 * vf, v0))
+    if prm.joint_iterations == 0 or not pairs:
+        return None
+    return joint_refine(arr.pts, arr.nrm, T, pairs, ref, v0, 1.5 * vf,
+                        max(prm.joint_iterations // 2, 1), prm.robust_kernel,
+                        max(prm.joint_samples_per_view // 4, 200), None, prm.seed, arr.bnd,
+                        inlier_mm, signed=arr.sgn)
+
+
+def _final_pass(arr, jr: JointResult, ref, prm, vf, inlier_mm) -> JointResult:
+    """Pass 2 of step 2 on the pairs pass 1 confirmed."""
+    # pairs of views facing their scanners keep even a thin confirmed overlap: signed
+    # matching does not pair opposite faces, and on a propeller the few shared points
+    # near edges and tips are what pins the screw motion along the blades (measured:
+    # 0.75 mm without them, 0.16 mm with)
+    strong = [(s.i, s.j) for s in jr.pairs if s.overlap >= prm.joint_min_overlap
+              or (arr.sgn[s.i] and arr.sgn[s.j] and s.n_corr >= MIN_SIGNED_CORR)]
+    if not strong:
+        return jr
+    return joint_refine(arr.pts, arr.nrm, list(jr.T_world_view), strong, ref, 3.0 * vf, 1.5 * vf,
+                        prm.joint_iterations, prm.robust_kernel, prm.joint_samples_per_view,
+                        None, prm.seed, arr.bnd, inlier_mm, signed=arr.sgn)
+
+
+@dataclass
+class Start:
+    """A selection's main component composed into poses, after pass 1 (its score)."""
+
+    T: list[np.ndarray]
+    members: list[int]
+    reasons: dict[int, str]
+    ref: int
+    jr: JointResult | None
+
+    @property
+    def score(self) -> float:
+        """Summed fitness of the members after pass 1 (0 when nothing touches)."""
+        if self.jr is None or not self.members:
+            return 0.0
+        return float(np.sum(self.jr.view_fitness[self.members]))
+
+
+def start_selection(sel: GraphSelection, prepared, prm, hints, v0, vf, inlier_mm) -> Start:
+    """Step 1 and pass 1 of step 2 for one selection (cheap: compare selections by it).
+
+    Raises:
+        RegistrationError: the selection links no two views at all.
+    """
+    n_views = len(prepared)
+    labels = sel.component
+    comps = [c for c in np.unique(labels) if c >= 0]
+    if not comps:
+        raise RegistrationError("no pair of views has a verified overlap: nothing registers")
+    sizes = {c: int(np.sum(labels == c)) for c in comps}
+    main = max(comps, key=lambda c: (sizes[c], -int(np.flatnonzero(labels == c)[0])))
+    members = [int(k) for k in np.flatnonzero(labels == main)]
+    ref = members[0]
+    base = np.asarray(hints[ref], dtype=np.float64) if hints is not None else np.eye(4)
+    inv_root_ref = invert_rigid(sel.T_root_view[ref])
+    T = [base @ inv_root_ref @ sel.T_root_view[k] if k in members else np.eye(4)
+         for k in range(n_views)]
+    edges = [e for e in sel.edges if labels[e.i] == main]
+    if prm.pose_graph and len(members) > 2:
+        T = optimise_pose_graph(T, edges, ref, 2.0 * v0)
+    reasons = {k: "no verified overlap with the registered views" for k in range(n_views)
+               if k not in members}
+    jr = _first_pass(prepared, _Arrays(prepared), T, members, ref, prm, v0, vf, inlier_mm)
+    return Start(T if jr is None else list(jr.T_world_view), members, reasons, ref, jr)
+
+
+def finish_selection(start: Start, prepared, prm, hints, v0, vf, inlier_mm):
+    """Pass 2 of step 2 and step 3 (module docstring) from :func:`start_selection`.
+
+    Returns (T_world_view list, members, failure reasons {view: text}, JointResult or
+    None, reference view); members is empty when no two views confirm each other.
+    """
+    arr = _Arrays(prepared)
+    T, members, reasons, ref = list(start.T), list(start.members), dict(start.reasons), start.ref
+    jr1 = start.jr
+    jr = None
+    for _ in range(len(prepared)):
+        if jr1 is None:
+            if prm.joint_iterations > 0:  # verified pairs whose views do not even touch
+                for k in members:
+                    reasons[k] = "no overlap with the other views at the composed poses"
+                members = []
+            break
+        jr = _final_pass(arr, jr1, ref, prm, vf, inlier_mm)
+        T = list(jr.T_world_view)
+        low = [k for k in members if jr.view_fitness[k] < prm.fail_fitness]
+        for k in low:
+            reasons[k] = f"fitness {jr.view_fitness[k]:.3f} < {prm.fail_fitness} after refinement"
+        linked = [(s.i, s.j) for s in jr.pairs if s.overlap >= prm.joint_min_overlap
+                  and s.i not in low and s.j not in low]
+        groups = _linked_groups([k for k in members if k not in low], linked)
+        keep = groups[0] if groups else []
+        for g in groups[1:]:
+            names = ", ".join(repr(prepared[k].name) for k in g)
+            for k in g:
+                reasons[k] = (f"placement not supported: its group ({names}) shares no "
+                              "confirmed overlap with the registered views")
+        if len(keep) == len(members):
+            break
+        if len(keep) < 2:
+            for k in keep:
+                reasons[k] = "no confirmed overlap with any other view"
+            members = []
+            break
+        members = sorted(keep)
+        if ref not in members:  # the world follows the new reference
+            new = members[0]
+            G = (np.asarray(hints[new], dtype=np.float64) if hints is not None
+                 else np.eye(4)) @ invert_rigid(T[new])
+            T = [G @ t for t in T]
+            ref = new
+        jr1 = _first_pass(prepared, arr, T, members, ref, prm, v0, vf, inlier_mm)
+        jr = jr1
+    return T, members, reasons, jr, ref
