@@ -102,21 +102,74 @@ def test_real_hull_patches_and_figures(real_hull):
     assert res.summary["points_not_covered"] < 0.01 * raw.shape[0]
 
 
-@pytest.mark.slow
-def test_wigley_sides_against_the_analytic_hull():
+@pytest.fixture(scope="module")
+def wigley():
+    """The simulator's Wigley hull (5 views x 60 k points, sigma 0.3 mm along the ray),
+    modelled: (analytic surface, raw points, model, deviation report of the raw points)."""
     params = PipelineParams()
     V, F, st = syn.hull_scan_setup(n_views=5, seed=3)
     surf = syn.WigleySurface()
     scans = syn.simulate_scans(V, F, st, points_per_view=60_000, noise_sigma_mm=SIGMA,
                                outlier_fraction=0.01, seed=3, surface=surf)
-    p, _, n, mesh = _cloud_and_mesh(scans, params)
+    p, raw, n, mesh = _cloud_and_mesh(scans, params)
     res = model_hull(p, n, mesh, params.segmentation, params.sections, params.fitting)
+    rep = deviation_report(raw, [(q.name, q.arrays) for q in res.patches])
+    return surf, raw, res, rep
+
+
+def _to_analytic(surf, S: np.ndarray) -> np.ndarray:
+    """(N,) first-order distance of points (N, 3) to the analytic Wigley surface (mm)."""
+    return surf.residual(S) / np.linalg.norm(surf.gradient(S), axis=1)
+
+
+@pytest.mark.slow
+def test_wigley_sides_against_the_analytic_hull(wigley):
+    surf, raw, res, rep = wigley
+    assert not res.warnings, res.warnings
     patches = {q.name: q for q in res.patches}
     for side in ("port_side", "starboard_side"):
         a = patches[side].arrays
         (u0, u1), (v0, v1) = a.domain
         u, v = np.meshgrid(np.linspace(u0, u1, 120), np.linspace(v0, v1, 120))
-        S = a.evaluate(u.ravel(), v.ravel())  # the whole patch, world = ship frame
-        d = surf.residual(S) / np.linalg.norm(surf.gradient(S), axis=1)
+        d = _to_analytic(surf, a.evaluate(u.ravel(), v.ravel()))  # the whole patch
         rms, worst = float(np.sqrt(np.mean(d**2))), float(np.abs(d).max())
         assert rms <= 0.2 and worst <= 1.0, f"{side}: RMS {rms:.3f}, max {worst:.3f} mm"
+
+
+@pytest.mark.slow
+def test_wigley_surface_at_the_scan_points_against_the_analytic_hull(wigley):
+    """Every patch (the end charts too, which are untrimmed: measured where they stand
+    for the hull, at the foot points of the scan points) within RMS 0.2, max 1 mm."""
+    surf, raw, res, rep = wigley
+    ok = ~rep.outside & rep.converged
+    assert ok.sum() > 0.995 * raw.shape[0]
+    d = _to_analytic(surf, rep.foot[ok])
+    rms, worst = float(np.sqrt(np.mean(d**2))), float(np.abs(d).max())
+    per = {n: round(float(np.abs(d[rep.patch[ok] == k]).max()), 3)
+           for k, n in enumerate(rep.patch_names) if (rep.patch[ok] == k).any()}
+    assert rms <= 0.2 and worst <= 1.0, f"RMS {rms:.3f}, max {worst:.3f} mm; max per patch {per}"
+
+
+@pytest.mark.slow
+def test_wigley_scan_deviation_matches_the_noise_the_points_carry(wigley):
+    """The scan points' deviation RMS within 20 % of their noise along the normal (the
+    simulator's sigma is along the ray: the normal part is sigma |cos(incidence)|,
+    measured here against the analytic hull): the surface neither follows the noise
+    nor misses the shape."""
+    surf, raw, res, rep = wigley
+    ok = ~rep.outside & rep.converged
+    sigma_n = float(np.sqrt(np.mean(_to_analytic(surf, raw[ok]) ** 2)))
+    rms = float(np.sqrt(np.mean(rep.distances[ok] ** 2)))
+    assert abs(rms - sigma_n) <= 0.2 * sigma_n, f"RMS {rms:.3f} mm, noise along the normal {sigma_n:.3f}"
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=False, reason=(
+    "measured 2026-12: scan deviation RMS 0.209 mm against sigma 0.3 (bar 0.24..0.36); the "
+    "simulator's noise is along the ray, the raw points lie RMS 0.201 mm from the analytic "
+    "hull along its normal, so the exact surface itself misses this literal bar"))
+def test_wigley_scan_deviation_within_20_percent_of_sigma(wigley):
+    surf, raw, res, rep = wigley
+    ok = ~rep.outside & rep.converged
+    rms = float(np.sqrt(np.mean(rep.distances[ok] ** 2)))
+    assert abs(rms - SIGMA) <= 0.2 * SIGMA, f"RMS {rms:.3f} mm, sigma {SIGMA}"

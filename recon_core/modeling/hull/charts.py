@@ -12,7 +12,16 @@ is fitted by direct least squares (Weiss et al. 2002 on a base plane, via
 2. the points of a class are split into connected pieces on a voxel grid
    (26-adjacency, ``scipy.ndimage.label``): a rudder's side and the hull's side are
    different charts, so are the tops of a bulb and of the deck;
-3. each piece large enough is fitted over its plane (u, v along the two other axes).
+3. each piece large enough, without its thin tails (what a morphological opening of
+   its (u, v) occupancy grid removes, :data:`TAIL_CELLS`: a chain of stray points along
+   a knife-edge keel would stretch the chart's rectangle over a region it has no data
+   in; a piece that is all strip is kept whole), is fitted over its plane (u, v along
+   the two other axes),
+   together with its *seam band*: the points of its class and of its sheet (the same
+   connected piece of the whole cloud's class, other patches' points included) within
+   :data:`SEAM_VOXELS` voxels of it. The chart then agrees with its neighbour (a skinned
+   side) across the seam instead of bending off beyond its own data, where the scan
+   points near the seam would find it closest.
 
 Each chart stands for its piece only (``Patch.point_index``); the B-spline covers the
 piece's bounding rectangle and is held by the thin-plate term beyond the data.
@@ -35,6 +44,8 @@ from ..result import Patch
 AXES = np.array([[0, 1, 0], [0, -1, 0], [0, 0, -1], [0, 0, 1], [1, 0, 0], [-1, 0, 0]], float)
 PLANE_UV = ((0, 2), (0, 2), (0, 1), (0, 1), (1, 2), (1, 2))
 MAX_GRID = 2048  # voxels along the longest side at most
+TAIL_CELLS = 2  # a piece's parts narrower than 2 * TAIL_CELLS + 1 voxels are tails, cut off
+SEAM_VOXELS = 30  # the seam band's width (voxels) beyond a chart's own points
 #: what a fit of ours may raise on a difficult (not a wrong) input; the hull modeller
 #: then leaves that part to the charts (or drops a chart) with a warning instead of
 #: failing the job (ParameterError: from the inputs we derive, e.g. a station run turned
@@ -90,27 +101,56 @@ def fit_charts(points_h: np.ndarray, normals_h: np.ndarray, free: np.ndarray, T_
     ``names``: one name per axis of :data:`AXES`; ``end_of(x_mm) -> str`` names the end a
     chart lies at ("fore" / "aft"). Pieces under ``min_points`` are left out.
     """
+    from scipy.spatial import cKDTree
+
     idx = np.flatnonzero(free)
     if idx.size < min_points:
         return []
-    cls = normal_classes(normals_h[idx])
+    cls_all = normal_classes(normals_h)
+    cls = cls_all[idx]
     voxel = chart_voxel(points_h[idx], spacing_mm)
     rng = np.random.default_rng(seed)
     patches: list[Patch] = []
     used: dict[str, int] = {}
+    def core(m: np.ndarray, c: int) -> np.ndarray:
+        """The piece without its thin tails (module doc, step 3)."""
+        cells = np.floor((points_h[m][:, PLANE_UV[c]] - points_h[m][:, PLANE_UV[c]].min(axis=0))
+                         / voxel).astype(np.int64)
+        occ = np.zeros(cells.max(axis=0) + 1, dtype=bool)
+        occ[cells[:, 0], cells[:, 1]] = True
+        box = np.ones((3, 3), dtype=bool)  # holes in a sparse body closed first, then the tails opened off
+        solid = ndimage.binary_closing(np.pad(occ, TAIL_CELLS), structure=box, iterations=TAIL_CELLS)
+        body = ndimage.binary_opening(solid, structure=box, iterations=TAIL_CELLS)
+        body = body[TAIL_CELLS:-TAIL_CELLS, TAIL_CELLS:-TAIL_CELLS]
+        keep = body[cells[:, 0], cells[:, 1]]
+        return m[keep] if keep.sum() >= 0.5 * m.size else m  # a strip as a whole: kept
+
     for c in range(AXES.shape[0]):  # per class, then per piece
         members = idx[cls == c]
         if members.size < min_points:
             continue
         comp = voxel_components(points_h[members], voxel)
         ids, counts = np.unique(comp, return_counts=True)
+        sheet_idx = np.flatnonzero(cls_all == c)  # the class over the whole cloud: the sheets
+        sheet = np.zeros(points_h.shape[0], dtype=np.int64)
+        sheet[sheet_idx] = voxel_components(points_h[sheet_idx], voxel)
         for cid in ids[np.argsort(-counts)][: int((counts >= min_points).sum())]:
-            m = members[comp == cid]
+            m = core(members[comp == cid], c)
             base = f"{end_of(float(np.median(points_h[m, 0])))}_{names[c]}"
             used[base] = used.get(base, 0) + 1
             name = base if used[base] == 1 else f"{base}_{used[base]}"
+            # the seam band (module doc, step 3): taken points of the piece's sheet near it
+            band = sheet_idx[(sheet[sheet_idx] == np.bincount(sheet[m]).argmax()) & ~free[sheet_idx]]
+            if band.size:
+                lo, hi = points_h[m].min(axis=0), points_h[m].max(axis=0)
+                r = SEAM_VOXELS * voxel
+                band = band[np.all((points_h[band] >= lo - r) & (points_h[band] <= hi + r), axis=1)]
+            if band.size:
+                sub = m if m.size <= 50_000 else rng.choice(m, 50_000, replace=False)
+                d, _ = cKDTree(points_h[sub]).query(points_h[band], distance_upper_bound=r, workers=-1)
+                band = band[np.isfinite(d)]
             try:
-                f = fit_graph(points_h[m], c, fit, max_points, rng)
+                f = fit_graph(points_h[np.concatenate([m, band])], c, fit, max_points, rng)
             except FIT_ERRORS as e:
                 warnings.append(f"{name}: not fitted ({type(e).__name__}: {e})")
                 continue

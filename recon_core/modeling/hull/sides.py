@@ -68,7 +68,8 @@ def distance_to_base(base, points_h: np.ndarray, grid: tuple[int, int] = (200, 8
     """Approximate distances (N,) of points to the base and the (u, v) seeds (N,) of
     their foot points, from a ``grid`` tessellation (cKDTree): the distance to the
     nearest sample's tangent plane where the point lies within one sample spacing of
-    it along the surface, else the distance to the sample itself (beyond an edge)."""
+    it along the surface, else (beyond an edge) the distance to the edge, the sample's
+    spacing taken off: a noisy point just past the sheer or the keel is still the side's."""
     from scipy.spatial import cKDTree
 
     from ...fitting.evaluate import surface_eval
@@ -87,7 +88,8 @@ def distance_to_base(base, points_h: np.ndarray, grid: tuple[int, int] = (200, 8
     dn = np.abs(np.einsum("ij,ij->i", r, n[k]))
     full = np.linalg.norm(r, axis=1)
     tangential = np.sqrt(np.maximum(full**2 - dn**2, 0.0))
-    return np.where(tangential <= h, dn, full), uu[k], vv[k]
+    beyond = np.sqrt(dn**2 + np.maximum(tangential - h, 0.0) ** 2)
+    return np.where(tangential <= h, dn, beyond), uu[k], vv[k]
 
 
 def refine_on_points(base, points_h: np.ndarray, fit: FitParams, max_points: int,
