@@ -41,18 +41,16 @@ __all__ = ["SECTION_POINTS", "consistent_stations", "model_hull", "station_run"]
 
 SKIN_STATIONS = 61
 END_MARGIN = 0.01  # of the length, kept off the hull's ends for the cuts
-
 MAX_FIT_POINTS = 60_000  # scan points per least-squares patch (a seeded sample)
 MIN_CHART_SHARE = 0.002  # of the cloud: smaller pieces get no chart of their own
 DECK_SHARE = 0.01  # of the cloud: an up-facing piece this large above mid-depth is deck
 CHART_NAMES = ("port", "starboard", "bottom", "top", "front", "back")
 
 
-def _positions(values, spacing, count, lo: float, hi: float,
-               margin: float = END_MARGIN) -> np.ndarray:
+def _positions(values, spacing, count, lo: float, hi: float) -> np.ndarray:
     if values:
         return np.asarray(values, dtype=np.float64)
-    m = margin * (hi - lo)
+    m = END_MARGIN * (hi - lo)
     if spacing:
         return np.arange(np.ceil((lo + m) / spacing), np.floor((hi - m) / spacing) + 1) * spacing
     return np.linspace(lo + m, hi - m, count)
