@@ -84,29 +84,27 @@ def test_hull_pair_robust_start_finds_the_basin(hull_pair_errors):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    reason="accuracy along the hull's nearly free sliding direction (eigenvalue ratio ~1e-3): "
-    "measured 18/20 within 0.2 mm, all 20 within 0.27 mm (worst 0.262), median 0.10 mm",
-    strict=False,
-)
 def test_hull_pair_robust_start_19_of_20_within_0_2_mm(hull_pair_errors):
+    """Measured: 19/20 within 0.2 mm (worst 0.206 mm, next 0.175), median 0.107 mm."""
     ok = int(np.sum(hull_pair_errors <= 0.2))
     assert ok >= 19, f"{ok}/20 within 0.2 mm; errors {np.round(hull_pair_errors, 3)}"
 
 
 @pytest.mark.slow
 def test_propeller_pair_robust_start_19_of_20_within_0_5_mm(propeller_pair_errors):
+    """Measured: 20/20 within 0.5 mm modulo the blade turn (worst 0.118 mm)."""
     ok = int(np.sum(propeller_pair_errors <= 0.5))
     assert ok >= 19, f"{ok}/20 within 0.5 mm mod blades; {np.round(propeller_pair_errors, 3)}"
 
 
 @pytest.mark.slow
 @pytest.mark.xfail(
-    reason="the Wigley hull is exactly symmetric under a 180 deg turn about z, so the port "
-    "and starboard views can be placed as twins with the same support, and the side views "
-    "meet the keel view only in a strip along the straight keel, where sliding along the "
-    "hull is nearly free (eigenvalue ratio ~1e-4): measured 4035 mm strict / 12.9 mm modulo "
-    "the turn; even from the true poses the joint step drifts 4-10 mm (3-11 mm noise-free)",
+    reason="the side views meet the keel view only in strips where sliding along the hull is "
+    "nearly free (eigenvalue ratio ~3e-4): the side-keel pair hypotheses are already 9-166 mm "
+    "off along it and the joint point-to-plane step creeps back slowly (12 Gauss-Newton steps: "
+    "151 mm left; 40: 122 mm; 100: 78 mm). Measured worst 162.5 mm (port pair 0.05 mm, "
+    "starboard pair 0.21 mm, port-keel 12.9 mm, starboard-keel 151 mm), no view failed; the "
+    "port/starboard 180 deg twins (4021 mm at the previous HEAD) are now rejected",
     strict=False,
 )
 def test_hull_multiview_within_0_2_mm(hull_scans):
@@ -119,14 +117,8 @@ def test_hull_multiview_within_0_2_mm(hull_scans):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    reason="the default propeller is nearly symmetric under a 180 deg flip about a radial "
-    "axis (a constant-pitch helicoid is): flipped pair hypotheses fit as tightly as the right "
-    "ones (RMS 0.36 vs 0.30-0.47 mm at the fine level) and flipped clusters win the graph: "
-    "measured worst 245 mm modulo the blade turn, 0.3-3 mm inside the consistent clusters",
-    strict=False,
-)
 def test_propeller_multiview_within_0_5_mm_and_merge_on_surface(propeller_scans):
+    """Measured: worst pair 0.399 mm modulo the blade turn (0.02-0.40 mm), no view failed."""
     import open3d as o3d
 
     from recon_core.registration import merge_views
@@ -141,7 +133,7 @@ def test_propeller_multiview_within_0_5_mm_and_merge_on_surface(propeller_scans)
     # the merged cloud lies on the true surface after the best blade turn per view
     pts, _, idx = merge_views(views, res)
     scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(V.astype(np.float32)), o3d.core.Tensor(F.astype(np.int32)))
+    scene.add_triangles(o3d.core.Tensor(V.astype(np.float32)), o3d.core.Tensor(F.astype(np.uint32)))
     inl = np.concatenate([~s.outlier_mask for s in scans])
     dists = []
     G = truth[res.reference] @ np.linalg.inv(res.views[res.reference].T_world_view)
