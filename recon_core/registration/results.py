@@ -117,7 +117,10 @@ class MultiViewResult:
         }
 
 
-def _num(x: float) -> float | None:
-    """JSON-safe float (inf / nan become None)."""
+def _num(x: float | None) -> float | None:
+    """JSON-safe float (inf / nan become None; None, what strict JSON made of them in a
+    pair result read back from a workspace, stays None)."""
+    if x is None:
+        return None
     x = float(x)
     return x if np.isfinite(x) else None

@@ -139,3 +139,13 @@ def test_bad_inputs(bunny):
     b = prepare_view(views[1], coarse, fine, n_levels=2)
     with pytest.raises(ParameterError):
         register_pair(a, b)
+
+
+def test_pair_report_takes_a_residual_read_back_as_null():
+    """A failed pair's RMSE is inf; strict workspace JSON stores it as null and reads it
+    back as None: the report must still serialise (it did not: TypeError in _num)."""
+    from recon_core.registration.results import PairRegistration
+
+    d = PairRegistration(0, 1, 0.0, None, 0.0, False, np.eye(4)).to_dict()
+    assert d["residual_mm"] is None
+    json.dumps(d, allow_nan=False)
