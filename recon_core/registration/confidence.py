@@ -168,3 +168,118 @@ def pair_confidence(
         raise ParameterError(f"only {int(ok.sum())} correspondences within {dist_mm} mm")
     sel = np.unique(idx[ok])
     return surface_confidence(np.asarray(points_a)[sel], np.asarray(normals_a)[sel], threshold)
+
+
+#: a view is flagged when the Z-sigma noise bound of its pose along the weakest motion
+#: (mm at its outer points) exceeds the residual noise sigma: the information along
+#: that motion is then below Z^2 = 4 fully constraining correspondences
+VIEW_SLIP_Z = 2.0
+
+
+@dataclass(frozen=True, eq=False)
+class ViewConstraint:
+    """How well all of a view's overlaps together fix its pose (relative to the reference).
+
+    Attributes:
+        confidence: :class:`Confidence` of the view's *marginal* normal matrix: the
+            joint system's information of this view with every other view free to
+            re-adjust (the Schur complement of the others), per unit robust weight,
+            rotations about the view's centroid scaled by its largest radius (so a unit
+            motion moves its outer points by at most 1 mm).
+        information: ``W lambda_min``, the information along the weakest motion in
+            fully constraining correspondences (W: the view's summed robust weights).
+        slip_mm: expected slip: ``Z sigma / sqrt(W lambda_min)``, the Z-sigma
+            (Z = :data:`VIEW_SLIP_Z`, about 95 %) bound of the noise-driven error of the
+            pose along the weakest motion, in mm at the view's outer points.
+        bias_slip_mm: ``sigma / sqrt(lambda_min)``: how far the view can slide along it
+            before the RMS plane residual of its overlaps grows by one noise sigma (in
+            quadrature); equally, what a residual bias of one sigma correlated with the
+            motion (curvature, edges, calibration) could shift it. Not a bound on the
+            actual error, but its scale when the refinement stalls along the motion.
+        threshold_mm: sigma, the residual noise (robust scale of the joint step).
+        weak: slip_mm > threshold_mm: the data do not fix the pose along the weakest
+            motion to within the noise of one point.
+    """
+
+    confidence: Confidence
+    information: float
+    slip_mm: float
+    bias_slip_mm: float
+    threshold_mm: float
+    weak: bool
+
+    def to_dict(self) -> dict:
+        return {"weak": self.weak, "slip_mm": self.slip_mm, "bias_slip_mm": self.bias_slip_mm,
+                "threshold_mm": self.threshold_mm, "information": self.information,
+                "z": VIEW_SLIP_Z, "confidence": self.confidence.to_dict()}
+
+    def note(self, reference: str) -> str:
+        """One line for the report when weak ("" otherwise)."""
+        if not self.weak:
+            return ""
+        c = self.confidence
+        return (f"weakly constrained: all its overlaps together leave a motion nearly free "
+                f"(relative to view {reference!r}); it {c.description.split('weakest motion ')[-1]}"
+                f"; pinned by the information of {self.information:.3g} correspondence(s) "
+                f"(flag below {VIEW_SLIP_Z**2:g}): expected slip {self.slip_mm:.3g} mm "
+                f"({VIEW_SLIP_Z:g} sigma) > noise {self.threshold_mm:.3g} mm; a residual bias "
+                f"of one noise sigma would hide {self.bias_slip_mm:.3g} mm along it")
+
+
+def view_constraints(
+    information: np.ndarray,
+    weight: np.ndarray,
+    centre: np.ndarray,
+    centroids: np.ndarray,
+    radii: np.ndarray,
+    ref: int,
+    members: list[int],
+    sigma_mm: float,
+    z: float = VIEW_SLIP_Z,
+) -> dict[int, ViewConstraint]:
+    """Per member view except the reference: :class:`ViewConstraint` from the joint system.
+
+    ``information`` is the (6n, 6n) Gauss-Newton matrix ``sum w a a^T`` of the joint
+    refinement (:mod:`.joint`, twists (omega, v) about ``centre``, world frame),
+    ``weight`` each view's summed robust weights, ``centroids`` / ``radii`` each view's
+    world centroid and largest radius, ``sigma_mm`` the robust residual scale. The
+    covariance of the members' poses with the reference held fixed is
+    ``sigma^2 H^-1`` (Cramer-Rao, Gauss-Newton); a view's marginal information is the
+    inverse of its 6x6 covariance block, so a group of views that are rigid among
+    themselves but slide together on another view's strip shows the slide in each.
+    """
+    n = weight.shape[0]
+    free = [k for k in members if k != ref]
+    out: dict[int, ViewConstraint] = {}
+    if not free or information is None:
+        return out
+    idx = np.concatenate([np.arange(6 * k, 6 * k + 6) for k in free])
+    Hf = information[np.ix_(idx, idx)]
+    Hf = 0.5 * (Hf + Hf.T)
+    # Jacobi scaling, and a ridge of 1e-12 of the diagonal: an exactly free motion gets
+    # a huge variance (a pseudo-inverse would call it perfectly known)
+    dg = np.diag(Hf)
+    s = 1.0 / np.sqrt(np.maximum(dg, 1e-12 * max(float(dg.max()), 1e-300)))
+    C = np.linalg.inv(Hf * s[:, None] * s[None, :] + 1e-12 * np.eye(idx.size))
+    C = C * s[:, None] * s[None, :]
+    for c, k in enumerate(free):
+        if not 0 <= k < n or weight[k] <= 0:
+            continue
+        Ck = C[6 * c : 6 * c + 6, 6 * c : 6 * c + 6]
+        S = np.linalg.inv(0.5 * (Ck + Ck.T))
+        ck = np.asarray(centroids[k], dtype=np.float64) - centre
+        rho = float(radii[k])
+        cx = np.array([[0.0, -ck[2], ck[1]], [ck[2], 0.0, -ck[0]], [-ck[1], ck[0], 0.0]])
+        # xi = Pinv y, y = (omega rho, v + omega x c_k): the twist about the view's centroid
+        Pinv = np.zeros((6, 6))
+        Pinv[:3, :3] = np.eye(3) / rho
+        Pinv[3:, :3] = cx / rho
+        Pinv[3:, 3:] = np.eye(3)
+        G = Pinv.T @ S @ Pinv / float(weight[k])
+        conf = confidence_from_matrix(G, np.asarray(centroids[k], dtype=np.float64), rho)
+        lam = max(float(conf.eigenvalues[0]), 1e-300)
+        info = float(weight[k]) * lam
+        slip = float(z * sigma_mm / np.sqrt(info))
+        out[k] = ViewConstraint(conf, info, slip, float(sigma_mm / np.sqrt(lam)),
+                                float(sigma_mm), slip > sigma_mm)
+    return out

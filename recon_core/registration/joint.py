@@ -85,6 +85,14 @@ class JointResult:
     pairs: tuple[PairStats, ...]
     view_fitness: np.ndarray  # (n,) share of a view's probe points matched somewhere
     view_rmse_mm: np.ndarray  # (n,)
+    # the Gauss-Newton system of the last step, for the per-view constraint
+    # (:func:`.confidence.view_constraints`): twists (omega, v) about ``centre``, world frame
+    information: np.ndarray | None = None  # (6n, 6n) sum w a a^T (reference rows included)
+    info_weight: np.ndarray | None = None  # (n,) summed robust weights of each view's terms
+    centre: np.ndarray | None = None  # (3,) world point the twists turn about
+    view_centroid: np.ndarray | None = None  # (n, 3) world centroid of each view's samples
+    view_radius: np.ndarray | None = None  # (n,) largest sample distance from it (mm)
+    ref: int = 0
 
 
 def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=np.inf):
@@ -208,9 +216,11 @@ def joint_refine(
     rad_k = np.array([float(np.linalg.norm(subs[k] - subs[k].mean(0), axis=1).max())
                       for k in free])
     wscale = np.tile(np.r_[radius, radius, radius, 1.0, 1.0, 1.0], len(free))
+    H_last, W_last = None, None
     for it in range(1, iterations + 1):
         H = np.zeros((6 * n, 6 * n))
         g = np.zeros(6 * n)
+        W = np.zeros(n)
         all_r = []
         src_w = [subs[k] @ T[k][:3, :3].T + T[k][:3, 3] for k in range(n)]
         nrm_w = [sub_n[k] @ T[k][:3, :3].T for k in range(n)]
@@ -253,9 +263,12 @@ def joint_refine(
             H[ti, si] -= bw.T @ a
             g[si] += aw.T @ r
             g[ti] -= bw.T @ r
+            W[s] += float(w.sum())
+            W[t] += float(w.sum())
             all_r.append(r)
         if not all_r:
             break
+        H_last, W_last = H, W
         r_all = np.concatenate(all_r)
         idx = np.concatenate([np.arange(6 * k, 6 * k + 6) for k in free])
         Hf = H[np.ix_(idx, idx)]
@@ -307,7 +320,12 @@ def joint_refine(
     stats, fit, rmse = _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d,
                                     scale if inlier_mm is None else inlier_mm / 3.0, bnd, sgn,
                                     cand, tan)
-    return JointResult(tuple(T), converged, it, scale, stats, fit, rmse)
+    src = [s_k if s_k.shape[0] else points[k] for k, s_k in enumerate(subs)]
+    cen_all = np.array([T[k][:3, :3] @ src[k].mean(0) + T[k][:3, 3] for k in range(n)])
+    rad_all = np.array([max(float(np.linalg.norm(src[k] - src[k].mean(0), axis=1).max()), 1e-9)
+                        for k in range(n)])
+    return JointResult(tuple(T), converged, it, scale, stats, fit, rmse, H_last, W_last,
+                       centre, cen_all, rad_all, ref)
 
 
 def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bnd, sgn, cand,

@@ -11,7 +11,9 @@ function so the service can spread the per-view and per-pair work over workers:
 4. :func:`solve_multiview`: a cycle-consistent spanning tree plus loop closures over
    all verified hypotheses (:mod:`.graph`), a pose graph (:mod:`.posegraph`), then the
    joint point-to-plane least squares over every overlapping pair at the fine level
-   (:mod:`.joint`); views that end up on no other view are reported failed.
+   (:mod:`.joint`); views that end up on no other view are reported failed, and views
+   whose overlaps together leave a motion nearly free are flagged weakly constrained
+   (:func:`.confidence.view_constraints`, from the joint system's marginal information).
 
 :func:`register_views` chains them; :func:`merge_views` concatenates the registered
 views (never the failed ones).
@@ -27,7 +29,7 @@ from scipy.spatial import cKDTree
 from ..errors import ParameterError, RegistrationError
 from ..params.registration import RegistrationParams
 from ..types import ProgressFn, View, invert_rigid, report_progress, transform_points
-from .confidence import pair_confidence
+from .confidence import pair_confidence, view_constraints
 from .features import PreparedView, choose_voxel_sizes, prepare_view
 from .graph import search_configurations
 from .pairwise import PairResult, register_pair
@@ -114,6 +116,11 @@ def solve_multiview(
                                                     inlier_mm)
     report_progress(progress, 1.0, "joint refinement done")
     t3 = time.perf_counter()
+    cons = {}
+    if jr is not None and jr.information is not None and len(members) > 1:
+        cons = view_constraints(jr.information, jr.info_weight, jr.centre, jr.view_centroid,
+                                jr.view_radius, ref, [k for k in members if k not in reasons],
+                                float(jr.scale_mm))
     views_out = []
     for k in range(n_views):
         failed = k in reasons
@@ -121,10 +128,16 @@ def solve_multiview(
             warnings.append(f"view {prepared[k].name!r} failed: {reasons[k]}")
         fit = float(jr.view_fitness[k]) if jr is not None and not failed else 0.0
         rmse = float(jr.view_rmse_mm[k]) if jr is not None and not failed else float("inf")
+        vc = cons.get(k) if not failed else None
+        note = "" if vc is None else vc.note(prepared[ref].name)
+        if note:
+            warnings.append(f"view {prepared[k].name!r} {note}")
         views_out.append(ViewRegistration(
             prepared[k].name, T[k] if not failed else np.eye(4),
             bool(not failed and (jr is None or jr.converged or fit > prm.fail_fitness)),
             fit, rmse, failed, reasons.get(k, ""),
+            bool(vc is not None and vc.weak), None if vc is None else vc.slip_mm,
+            None if vc is None else vc.to_dict(), note,
         ))
     pairs_out = _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings)
     timings = {"graph_s": t1 - t0, "refine_s": t3 - t1}

@@ -20,6 +20,14 @@ class ViewRegistration:
         inlier_rmse_mm: RMS point-to-plane distance of those points.
         failed: the view did not register and is left out of the merge.
         reason: why it failed ("" otherwise).
+        weakly_constrained: registered, but all its overlaps together leave a motion
+            nearly free (:func:`.confidence.view_constraints`): the pose may be off
+            along it by up to about ``slip_mm`` without the residuals showing it.
+        slip_mm: the view's slip along its weakest motion at one noise sigma of extra
+            RMS residual (None for the reference view, a failed view, or no joint step).
+        constraint: :class:`.confidence.ViewConstraint` as a dict (weakest motion,
+            eigenvalues, threshold), or None.
+        constraint_note: one line saying why it is flagged ("" otherwise).
     """
 
     name: str
@@ -29,6 +37,10 @@ class ViewRegistration:
     inlier_rmse_mm: float
     failed: bool
     reason: str = ""
+    weakly_constrained: bool = False
+    slip_mm: float | None = None
+    constraint: dict | None = None
+    constraint_note: str = ""
 
     def to_dict(self) -> dict:
         return {
@@ -39,6 +51,10 @@ class ViewRegistration:
             "inlier_rmse_mm": _num(self.inlier_rmse_mm),
             "failed": self.failed,
             "reason": self.reason,
+            "weakly_constrained": self.weakly_constrained,
+            "slip_mm": _num(self.slip_mm) if self.slip_mm is not None else None,
+            "constraint": self.constraint,
+            "constraint_note": self.constraint_note,
         }
 
 

@@ -35,6 +35,8 @@ def test_bunny_report_is_complete_and_json(bunny):
     assert len(result.views) == 10
     for v in result.views:
         assert v.converged and not v.failed
+        assert not v.weakly_constrained, v.constraint_note  # information 125-540, measured
+        assert (v.slip_mm is None) == (v is result.views[result.reference])
         assert 0.3 < v.fitness <= 1.0
         assert 0.0 < v.inlier_rmse_mm < 0.5
         R = v.T_world_view[:3, :3]

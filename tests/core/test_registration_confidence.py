@@ -98,3 +98,52 @@ def test_bad_input():
         normal_matrix(np.zeros((3, 3)), np.zeros((3, 3)))
     with pytest.raises(ParameterError):
         confidence_from_matrix(np.eye(6), np.zeros(3), 1.0, threshold=2.0)
+
+
+def _plane_block(pts: np.ndarray, nrm: np.ndarray) -> np.ndarray:
+    a = np.hstack([np.cross(pts, nrm), nrm])
+    return a.T @ a
+
+
+def test_view_constraints_see_a_group_sliding_on_a_strip():
+    """Views 1 and 2 are rigid among themselves (a full box overlap) but meet the
+    reference 0 only on a plane strip: both are flagged with the in-plane slide, and a
+    view on a full box overlap with the reference is not."""
+    from recon_core.registration.confidence import view_constraints
+
+    rng = np.random.default_rng(3)
+    box = rng.uniform(-100, 100, (3000, 3))
+    axis = rng.integers(0, 3, 3000)
+    box_n = np.eye(3)[axis]
+    box[np.arange(3000), axis] = np.sign(box[np.arange(3000), axis]) * 100.0
+    strip = np.column_stack([rng.uniform(-100, 100, 3000), rng.uniform(-5, 5, 3000),
+                             np.zeros(3000)])
+    strip_n = np.tile([0.0, 0.0, 1.0], (3000, 1))
+    n = 4
+    H = np.zeros((6 * n, 6 * n))
+
+    def link(i, j, A):
+        si, sj = slice(6 * i, 6 * i + 6), slice(6 * j, 6 * j + 6)
+        H[si, si] += A
+        H[sj, sj] += A
+        H[si, sj] -= A
+        H[sj, si] -= A
+
+    link(0, 1, _plane_block(strip, strip_n))
+    link(1, 2, _plane_block(box, box_n))
+    link(0, 3, _plane_block(box, box_n))
+    W = np.array([6000.0, 6000.0, 3000.0, 3000.0])
+    cen = np.zeros((n, 3))
+    rad = np.full(n, 150.0)
+    out = view_constraints(H, W, np.zeros(3), cen, rad, 0, [0, 1, 2, 3], 0.5)
+    assert set(out) == {1, 2, 3}
+    assert out[1].weak and out[2].weak and not out[3].weak
+    for k in (1, 2):
+        c = out[k].confidence
+        # an in-plane motion (turn about z, slides in x, y): no tilt, no lift
+        assert out[k].slip_mm > 1e3 and np.all(np.abs(c.weakest[[0, 1, 5]]) < 1e-6)
+        assert "weakly constrained" in out[k].note("ref")
+    assert out[3].note("ref") == ""
+    assert out[3].slip_mm < 0.5 and out[3].information > 4.0
+    assert set(out[1].to_dict()) >= {"weak", "slip_mm", "bias_slip_mm", "threshold_mm",
+                                      "information", "confidence"}

@@ -97,6 +97,35 @@ def test_propeller_pair_robust_start_19_of_20_within_0_5_mm(propeller_pair_error
     assert ok >= 19, f"{ok}/20 within 0.5 mm mod blades; {np.round(propeller_pair_errors, 3)}"
 
 
+@pytest.fixture(scope="module")
+def hull_multiview(hull_scans):
+    return register_views([s.view for s in hull_scans])
+
+
+@pytest.mark.slow
+def test_hull_multiview_flags_the_views_on_the_keel_strips(hull_scans, hull_multiview):
+    """The weak geometry is visible: the views whose pose the overlaps leave nearly free
+    along the hull are flagged (not silently merged as well registered).
+
+    Measured (reference station_0, port bow): station_1 (port stern, on station_0 at
+    0.05 mm) information 19.4 correspondences, not flagged; station_2 / station_3
+    (starboard pair, 145-163 mm off) 0.63 / 0.65 and station_4 (keel, 13-151 mm off)
+    2.66, flagged (below 4 = VIEW_SLIP_Z^2).
+    """
+    res = hull_multiview
+    flagged = [k for k, v in enumerate(res.views) if v.weakly_constrained]
+    assert {2, 3} <= set(flagged), [(v.name, v.constraint) for v in res.views]
+    assert res.reference not in flagged
+    for k in flagged:
+        v = res.views[k]
+        assert not v.failed and v.slip_mm > v.constraint["threshold_mm"]
+        assert v.constraint["bias_slip_mm"] > 10.0  # what a one-sigma bias could hide
+        assert "weakly constrained" in v.constraint_note
+        assert any(v.name in w and "weakly constrained" in w for w in res.warnings)
+    d = res.to_dict()["views"][flagged[0]]
+    assert d["weakly_constrained"] and len(d["constraint"]["confidence"]["weakest"]) == 6
+
+
 @pytest.mark.slow
 @pytest.mark.xfail(
     reason="the side views meet the keel view only in strips where sliding along the hull is "
@@ -104,13 +133,16 @@ def test_propeller_pair_robust_start_19_of_20_within_0_5_mm(propeller_pair_error
     "off along it and the joint point-to-plane step creeps back slowly (12 Gauss-Newton steps: "
     "151 mm left; 40: 122 mm; 100: 78 mm). Measured worst 162.5 mm (port pair 0.05 mm, "
     "starboard pair 0.21 mm, port-keel 12.9 mm, starboard-keel 151 mm), no view failed; the "
-    "port/starboard 180 deg twins (4021 mm at the previous HEAD) are now rejected",
+    "port/starboard 180 deg twins (4021 mm at the previous HEAD) are now rejected. The wrong "
+    "merge is no longer silent: the starboard views and the keel are flagged weakly "
+    "constrained (information along the weakest motion 0.63 / 0.65 / 2.66 correspondences, "
+    "flag below 4; see test_hull_multiview_flags_the_views_on_the_keel_strips)",
     strict=False,
 )
-def test_hull_multiview_within_0_2_mm(hull_scans):
+def test_hull_multiview_within_0_2_mm(hull_scans, hull_multiview):
     views = [s.view for s in hull_scans]
     truth = [s.T_world_view for s in hull_scans]
-    res = register_views(views)
+    res = hull_multiview
     assert not res.failed
     M = all_pair_errors(truth, res.T_world_view, views)
     assert np.nanmax(M) <= 0.2, f"worst {np.nanmax(M):.3f} mm"
@@ -128,6 +160,9 @@ def test_propeller_multiview_within_0_5_mm_and_merge_on_surface(propeller_scans)
     truth = [s.T_world_view for s in scans]
     res = register_views(views)
     assert not res.failed
+    # the screw motion along the blades is weak but pinned (information 12-183
+    # correspondences, measured): no view is flagged
+    assert not any(v.weakly_constrained for v in res.views), res.warnings
     M = all_pair_errors(truth, res.T_world_view, views, BLADES)
     assert np.nanmax(M) <= 0.5, f"worst {np.nanmax(M):.3f} mm modulo the blade turn"
     # the merged cloud lies on the true surface after the best blade turn per view
