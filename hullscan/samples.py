@@ -15,12 +15,17 @@ VP1304_PFF = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / \
 def simulate_sample(kind: str, out_dir: str | Path, *, n_views: int = 5,
                     points_per_view: int = 50_000, noise_sigma_mm: float = 0.5,
                     outlier_fraction: float = 0.01, seed: int = 0, fmt: str = "ply",
-                    pff_path: str | Path | None = None) -> list[Path]:
+                    pff_path: str | Path | None = None,
+                    pose_hint_error: tuple[float, float] | None = None) -> list[Path]:
     """Simulate ``n_views`` scans of a sample object, each in its own random frame.
 
     ``kind``: ``propeller`` (a parametric 4-blade, 250 mm propeller), ``vp1304`` (the
     PPTC VP1304 design table), ``hull`` (a 4 m Wigley hull in a dock). Writes the scan
     files and ``ground_truth.json`` (the true poses) into ``out_dir``.
+
+    ``pose_hint_error`` (degrees, mm): also store each station's pose as the scanner's
+    field registration gives it, that far off the truth (E57 only: a scan's pose; the
+    job then starts from these poses instead of from nothing).
     """
     from recon_core import synthetic as syn
 
@@ -36,5 +41,9 @@ def simulate_sample(kind: str, out_dir: str | Path, *, n_views: int = 5,
         raise ParameterError(f"unknown sample {kind!r}; choose one of {', '.join(SAMPLE_KINDS)}")
     scans = syn.simulate_scans(V, F, stations, points_per_view=points_per_view,
                                noise_sigma_mm=noise_sigma_mm, outlier_fraction=outlier_fraction,
-                               seed=seed, random_frames=True, surface=surface)
-    return syn.write_scans(scans, out_dir, fmt=fmt, truth_json=True)
+                               seed=seed, random_frames=True, surface=surface,
+                               pose_hint_error=pose_hint_error)
+    if pose_hint_error is not None and fmt != "e57":
+        raise ParameterError(f"scan poses are stored in E57 files only, not {fmt!r}")
+    return syn.write_scans(scans, out_dir, fmt=fmt, truth_json=True,
+                           with_pose_hints=pose_hint_error is not None)

@@ -94,6 +94,11 @@ def demo(
     until: Annotated[str | None, typer.Option(help="stop the job after this stage")] = None,
     keep: Annotated[bool, typer.Option("--keep/--no-keep",
                                        help="keep the service up until Ctrl-C")] = True,
+    scanner_poses: Annotated[bool, typer.Option(
+        "--scanner-poses/--no-scanner-poses",
+        help="upload one E57 with each station's pose from the scanner's field registration "
+             "(0.5 deg, 5 mm off; the job refines them), or PLY files without any pose "
+             "(registration from scratch)")] = True,
 ) -> None:
     """Start the service, simulate propeller scans, run them as a job, show the results."""
     from hullscan.client import Client, ClientError
@@ -123,9 +128,11 @@ def demo(
                                 env=env, stdout=logf, stderr=subprocess.STDOUT)
     try:
         with console.status(f"simulating {views} scanner stations round a propeller"):
-            scans = [p for p in simulate_sample("propeller", root / "demo-scans", n_views=views,
-                                                points_per_view=points, seed=0)
-                     if p.suffix == ".ply"]
+            scans = [p for p in simulate_sample(
+                "propeller", root / "demo-scans", n_views=views, points_per_view=points, seed=0,
+                fmt="e57" if scanner_poses else "ply",
+                pose_hint_error=(0.5, 5.0) if scanner_poses else None)
+                if p.suffix in (".ply", ".e57")]
         _wait_up(url, proc, log)
         console.print(f"service up at {url} (log: {log})")
         params = {"object": {"kind": "propeller"}, **({"until": until} if until else {})}
@@ -134,7 +141,10 @@ def demo(
                 job = c.submit(scans, params, progress=cb)
             with job_bar(job.id) as jcb:
                 job = c.wait(job.id, progress=jcb)
-        _summary(job, url, key, settings)
+            verdict = None
+            if job.status == "succeeded" and any(a.name == "report.json" for a in job.artifacts):
+                verdict = c.report(job.id).get("verdict")
+        _summary(job, url, key, settings, verdict)
         if job.status != "succeeded":
             raise typer.Exit(1)
         if keep:
@@ -150,10 +160,13 @@ def demo(
         stop_process(proc)
 
 
-def _summary(job, url: str, key: str, settings) -> None:  # noqa: ANN001
+def _summary(job, url: str, key: str, settings,  # noqa: ANN001
+             verdict: dict | None = None) -> None:
     typer.echo(f"job {job.id}: {job.status}")
     if job.error_code:
         typer.echo(f"  error {job.error_code}: {job.error_message}")
+    if verdict and verdict.get("message"):
+        typer.echo(f"  {verdict['message']}")
     storage_root = Path(settings.storage_root) if settings.storage == "local" else None
     names = {a.name for a in job.artifacts}
     for name in [n for n in SHOWN if n in names] + sorted(names - set(SHOWN)):

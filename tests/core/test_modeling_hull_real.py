@@ -4,7 +4,7 @@ true poses: the modelling's own error, apart from registration's.
 
 The chain is the pipeline's from the views on (per-view filtering in the view's frame,
 merge, thinning, bilateral filter, Poisson mesh), with fewer points than the pipeline
-test (``test_pipeline_real_hulls``: 9 views × 120 k): 9 × 30 k here, to keep a hull
+test (``test_pipeline_real_hulls``: 9 views × 120 k, all three hulls): 9 × 30 k here, to keep a hull
 near a minute; the same stations (six around, three tripods under the keel) and the
 same measure: the foot points of the (unsmoothed) scan points on the surfaces, against
 the original design mesh.
@@ -61,7 +61,12 @@ def _cloud_and_mesh(scans, params: PipelineParams):
     return p, raw, n, build_mesh(p, n, params.meshing).mesh
 
 
-@pytest.fixture(scope="module", params=sorted(HULLS))
+#: KVLCC2 (bulb and flat bottom like KCS) is modelled in the pipeline test only, to keep
+#: the suite's time: this file isolates the modelling on one hull of each kind
+MODELLED_ALONE = ("dtmb5415", "kcs")
+
+
+@pytest.fixture(scope="module", params=MODELLED_ALONE)
 def real_hull(request, shared_data):
     params = PipelineParams()
     V, F = syn.load_mesh(shared_data / HULLS[request.param], unit="m")
