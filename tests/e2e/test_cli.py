@@ -250,9 +250,7 @@ def test_run_writes_the_same_artifacts_as_a_job(sample: str, svc: EmbeddedServic
                                                 ) -> None:
     if sample == "bunny":
         data = request.getfixturevalue("shared_data") / "stanford_bunny_scans" / "data"
-        # four neighbouring stations of the ring (the ten scans' registration is
-        # tests/core/test_registration_bunny.py): real scanner data through every stage
-        scans, unit = [data / f"bun{a:03d}.ply" for a in (315, 0, 45, 90)], "m"
+        scans, unit = sorted(data.glob("*.ply")), "m"
         # Poisson at depth 8 (default up to 10: 1.4 M triangles, 80 s): same stages and files
         params = {"object": {"kind": "generic"}, "meshing": {"depth_max": 8}}
     else:
