@@ -136,7 +136,14 @@ def test_hull_multiview_flags_the_views_on_the_keel_strips(hull_scans, hull_mult
     "port/starboard 180 deg twins (4021 mm at the previous HEAD) are now rejected. The wrong "
     "merge is no longer silent: the starboard views and the keel are flagged weakly "
     "constrained (information along the weakest motion 0.63 / 0.65 / 2.66 correspondences, "
-    "flag below 4; see test_hull_multiview_flags_the_views_on_the_keel_strips)",
+    "flag below 4; see test_hull_multiview_flags_the_views_on_the_keel_strips). Measured why "
+    "the joint step creeps: the truncated Tukey cost falls monotonically and nearly linearly "
+    "along the straight path to the truth (-1.4 % over 148 mm; the local Gauss-Newton model "
+    "predicts a rise), so the slide is pinned by the overlap's extent, not its curvature; "
+    "line searches along the 2-6 softest joint modes, a finite-difference gradient in them, or "
+    "Powell (400 evaluations) gain 5-20 mm per round (148 -> 106 mm in 4 rounds, ~7 s each); "
+    "and 12 joint steps started at the true poses drift to 2.4 mm worst (the objective's own "
+    "minimum is off the truth here)",
     strict=False,
 )
 def test_hull_multiview_within_0_2_mm(hull_scans, hull_multiview):
