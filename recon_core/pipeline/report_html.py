@@ -240,7 +240,12 @@ def _registration(report: Mapping[str, Any]) -> str:
                   if isinstance(t, list) and len(t) >= 3 else None)
             state = ("failed: " + str(v.get("reason") or "")) if v.get("failed") else \
                 ("converged" if v.get("converged", True) else "not converged")
-            cls = "bad" if v.get("failed") or v.get("converged") is False else ""
+            if not v.get("failed") and v.get("weakly_constrained"):
+                slip = v.get("slip_mm")
+                state += "; weakly constrained" + (
+                    f" (slip ~{float(slip):.2f} mm)" if isinstance(slip, (int, float)) else "")
+            cls = "bad" if v.get("failed") or v.get("converged") is False else (
+                "warn" if v.get("weakly_constrained") else "")
             rows.append((v.get("name", k), v.get("fitness"), v.get("inlier_rmse_mm"), tr,
                          _Raw(f'<span class="{cls}">{_e(state)}</span>')))
         out.append(_table(("view", "fitness", "inlier RMSE mm", "translation mm", "state"),

@@ -79,7 +79,8 @@ def write_report_pdf(report: Mapping[str, Any], artifact_dir: str | os.PathLike[
             if isinstance(views, list) and views:
                 top = _table(fig, top, "Registration", ("view", "fitness", "RMSE mm", "state"), [
                     (v.get("name"), v.get("fitness"), v.get("inlier_rmse_mm"),
-                     "failed" if v.get("failed") else "ok") for v in views
+                     "failed" if v.get("failed") else
+                     "weakly constrained" if v.get("weakly_constrained") else "ok") for v in views
                     if isinstance(v, Mapping)])
             prop = report.get("propeller") or {}
             secs = prop.get("sections") if isinstance(prop, Mapping) else None

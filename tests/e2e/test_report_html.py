@@ -94,7 +94,8 @@ def job_dir(tmp_path: Path) -> tuple[dict[str, Any], Path, np.ndarray]:
                       {"name": "station_1", "T_world_view": [[1, 0, 0, 12.5], [0, 1, 0, -3.0],
                                                              [0, 0, 1, 7.25], [0, 0, 0, 1]],
                        "converged": True, "fitness": 0.812, "inlier_rmse_mm": 0.231,
-                       "failed": False, "reason": None},
+                       "failed": False, "reason": None, "weakly_constrained": True,
+                       "slip_mm": 0.57},
                       {"name": "station_2", "T_world_view": None, "converged": False,
                        "fitness": 0.05, "inlier_rmse_mm": 4.1, "failed": True,
                        "reason": "overlap below 10 %"}],
@@ -153,6 +154,7 @@ def test_tables_and_numbers(job_dir: tuple[dict[str, Any], Path, np.ndarray]) ->
     assert [r[0] for r in views[1:]] == ["station_0", "station_1", "station_2"]
     assert views[2][3] == "12.5 -3.0 7.2" or views[2][3].startswith("12.5 -3.0 7.")
     assert views[3][4] == "failed: overlap below 10 %"
+    assert views[2][4] == "converged; weakly constrained (slip ~0.57 mm)"
     pairs = find_table(page, "pair")
     assert len(pairs) == 3 and pairs[2][3] == "no"
     prop = find_table(page, "r/R")
