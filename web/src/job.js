@@ -165,7 +165,7 @@ function reportNumbers(report) {
   const views = report.registration && report.registration.views;
   if (Array.isArray(views) && views.length) {
     out.push(h("h3", {}, "Registration"), table(["view", "fitness", "RMSE mm", "state"], views.map((v) => [
-      v.name, v.fitness, v.inlier_rmse_mm, v.failed ? `failed: ${v.reason || ""}` : (v.converged === false ? "not converged" : "converged")])));
+      v.name, v.fitness, v.inlier_rmse_mm, v.failed ? `failed: ${v.reason || ""}` : (v.converged === false ? "not converged" : "converged") + (v.weakly_constrained ? `; weakly constrained${typeof v.slip_mm === "number" ? ` (slip ~${v.slip_mm.toFixed(2)} mm)` : ""}` : "")])));
   }
   const prop = report.propeller;
   const secs = prop && (prop.blade_parameters || prop.sections || prop.blade);
