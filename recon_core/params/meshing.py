@@ -25,7 +25,10 @@ class MeshParams(BaseModel):
     depth_min: int = Field(6, ge=4, le=14, description="lowest depth chosen from the spacing")
     depth_max: int = Field(10, ge=4, le=14, description="highest depth chosen from the spacing")
     cell_spacings: float = Field(
-        1.0, gt=0.1, le=100.0, description="target finest cell edge in point spacings"
+        2.0, gt=0.1, le=100.0,
+        description="target finest cell edge in point spacings (2: a mesh no denser than the "
+                    "scan's noise needs; 1 gives ~4x the triangles, measured on VP1304 no "
+                    "more accurate)",
     )
     scale: float = Field(
         1.1, ge=1.0, le=4.0, description="Poisson cube edge / samples' bounding cube edge (ratio)"
