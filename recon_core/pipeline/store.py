@@ -28,15 +28,27 @@ def load_view(ws: Workspace, rel: str) -> View:
 
 def to_jsonable(obj):
     """A (nested) frozen dataclass as JSON-ready data: arrays as lists, exactly
-    (floats survive JSON's repr round trip), nested dataclasses and tuples of them."""
+    (floats survive JSON's repr round trip), nested dataclasses and tuples of them.
+
+    The workspace writes strict JSON (a non-finite float becomes null), so infinities and
+    NaNs are kept explicitly: a float as ``{"__float__": "inf"}``, an array's as
+    ``"__nonfinite__": [[flat index, "inf" | "-inf" | "nan"], ...]`` beside its list (a
+    failed pair's residual is +inf, and must read back as +inf, not as None)."""
     import dataclasses
 
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         return {f.name: to_jsonable(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
     if isinstance(obj, np.ndarray):
-        return {"__array__": obj.tolist(), "dtype": str(obj.dtype)}
+        out = {"__array__": obj.tolist(), "dtype": str(obj.dtype)}
+        if obj.dtype.kind == "f" and not np.isfinite(obj).all():
+            flat = obj.ravel()
+            bad = np.flatnonzero(~np.isfinite(flat))
+            out["__nonfinite__"] = [[int(i), repr(float(flat[i]))] for i in bad]
+        return out
     if isinstance(obj, np.generic):
-        return obj.item()
+        obj = obj.item()
+    if isinstance(obj, float) and not np.isfinite(obj):
+        return {"__float__": repr(obj)}
     if isinstance(obj, (list, tuple)):
         return [to_jsonable(x) for x in obj]
     if isinstance(obj, dict):
@@ -52,8 +64,19 @@ def from_jsonable(cls, data):
     hints = typing.get_type_hints(cls)
 
     def conv(tp, value):
+        if isinstance(value, dict) and "__float__" in value:
+            return float(value["__float__"])
         if isinstance(value, dict) and "__array__" in value:
-            return np.asarray(value["__array__"], dtype=value["dtype"])
+            bad = value.get("__nonfinite__") or []
+            if not bad:
+                return np.asarray(value["__array__"], dtype=value["dtype"])
+            a = np.asarray(value["__array__"], dtype=object)
+            a[a == None] = 0.0  # noqa: E711 (elementwise): the nulls, set from the index below
+            a = a.astype(value["dtype"])
+            flat = a.reshape(-1)
+            for i, text in bad:
+                flat[int(i)] = float(text)
+            return a
         origin = typing.get_origin(tp)
         args = [a for a in typing.get_args(tp) if a is not type(None)]
         if dataclasses.is_dataclass(tp) and isinstance(value, dict):
