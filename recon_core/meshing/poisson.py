@@ -158,7 +158,7 @@ def poisson_reconstruct(
     max_depth: int = 11,
     memory_limit_bytes: float | None = None,
     memory_fraction: float = 0.5,
-    n_threads: int = -1,
+    n_threads: int = 1,
 ) -> PoissonResult:
     """Screened Poisson, then density and distance trimming (module docstring).
 
@@ -224,12 +224,8 @@ def poisson_reconstruct(
     )
 
 
-#: attempts of the solver: all threads, then (after a crash) one thread
-POISSON_ATTEMPTS = (-1, 1)
-
-
 def run_poisson(points: np.ndarray, normals: np.ndarray, depth: int, scale: float,
-                n_threads: int = -1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                n_threads: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Open3D's screened Poisson in a child process: (vertices, triangles, density).
 
     Two reasons to leave the process: Kazhdan's multi-threaded solver inside Open3D
@@ -238,12 +234,17 @@ def run_poisson(points: np.ndarray, normals: np.ndarray, depth: int, scale: floa
     binding holds the GIL for the whole solve (tens of seconds on a large cloud), which
     would starve every other thread of the caller (a worker's lease heartbeat). A
     crashed solve is retried on one thread; a second crash is a MeshingError.
+
+    One thread by default: the parallel solver is not deterministic (the same 25 k-point
+    cloud gave meshes of 70 963 and 70 985 vertices in two runs, so a service job could
+    not reproduce a direct run), and on this 2-core machine one thread measured as fast
+    (3.7-4.3 s against 4.2-4.4 s at depth 9). ``n_threads=-1`` uses every core.
     """
     import subprocess
     import sys
     import tempfile
 
-    attempts = (n_threads, 1) if n_threads != 1 else (1,)
+    attempts = (n_threads, 1)
     with tempfile.TemporaryDirectory(prefix="hullscan-poisson-") as tmp:
         src, dst = os.path.join(tmp, "in.npz"), os.path.join(tmp, "out.npz")
         with open(src, "wb") as f:

@@ -99,6 +99,15 @@ def test_poisson_on_an_open_patch_stays_near_and_covers_the_input(cylinder):
     assert np.median(np.einsum("ij,ij->i", m.vertex_normals[:, :2], radial)) > 0.99
 
 
+def test_poisson_is_deterministic(cylinder):
+    """The same cloud gives the same mesh, bit for bit (a service job must reproduce a
+    direct run; Open3D's parallel solver does not: 70 963 vs 70 985 vertices measured)."""
+    P, N, res = cylinder
+    again = poisson_reconstruct(P, N)
+    assert np.array_equal(again.mesh.vertices, res.mesh.vertices)
+    assert np.array_equal(again.mesh.triangles, res.mesh.triangles)
+
+
 def test_poisson_on_a_hull_shell_has_no_deck_lid():
     P, N = wigley_shell(n=15_000)
     res = poisson_reconstruct(P, N, depth=8)  # the spacing asks for 10: too slow for a test
