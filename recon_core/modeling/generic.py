@@ -11,28 +11,17 @@ piece only (deviation reports the rest as outside).
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
 from ..errors import FittingError
 from ..fitting import PlaneBase
 from ..params.fitting import FitParams
+from ..segmentation.blades import voxel_components
 from ..types import ProgressFn, report_progress
 from .common import lsq_fit
 from .result import ModelResult, Patch
 
 MIN_PATCH_FRACTION = 0.02
 MAX_GRID = 256
-
-
-def _components(points: np.ndarray, voxel: float) -> np.ndarray:
-    """(N,) connected-component label of every point on a voxel grid (26-adjacency)."""
-    lo = points.min(axis=0)
-    idx = np.floor((points - lo) / voxel).astype(np.int64)
-    shape = idx.max(axis=0) + 1
-    grid = np.zeros(shape, dtype=bool)
-    grid[idx[:, 0], idx[:, 1], idx[:, 2]] = True
-    labels, _ = ndimage.label(grid, structure=np.ones((3, 3, 3), dtype=bool))
-    return labels[idx[:, 0], idx[:, 1], idx[:, 2]]
 
 
 def model_generic(points: np.ndarray, normals: np.ndarray, fit_params: FitParams,
@@ -52,7 +41,7 @@ def model_generic(points: np.ndarray, normals: np.ndarray, fit_params: FitParams
         sel = np.flatnonzero(label == d)
         if sel.size < min_points:
             continue
-        comp = _components(points[sel], voxel)
+        comp = voxel_components(points[sel], voxel)
         ids, counts = np.unique(comp, return_counts=True)
         for cid in ids[counts >= min_points]:
             members = sel[comp == cid]

@@ -41,3 +41,14 @@ def T_true_est(scans, ws: Workspace) -> np.ndarray:
 
 def to_truth(scans, ws: Workspace, points: np.ndarray) -> np.ndarray:
     return transform_points(T_true_est(scans, ws), points)
+
+
+def under_keel_stations(V: np.ndarray) -> np.ndarray:
+    """Three tripods under the hull in the dock (along the keel, off the centreline), so
+    that the flat of bottom is seen at moderate incidence as a shipyard scans it."""
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    c = 0.5 * (lo + hi)
+    length = hi[0] - lo[0]
+    z = lo[2] - 0.8 * (hi[2] - lo[2])
+    return np.array([[c[0] + f * length, c[1] + s * 0.3 * (hi[1] - lo[1]), z]
+                     for f, s in ((-0.3, 1.0), (0.0, -1.0), (0.3, 1.0))])

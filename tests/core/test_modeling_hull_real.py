@@ -28,22 +28,14 @@ from recon_core.modeling.hull import model_hull
 from recon_core.params import PipelineParams
 from recon_core.types import Mesh, transform_normals, transform_points
 
+from .pipeline_helpers import under_keel_stations
+
 HULLS = {
     "kcs": "hull_kcs_model_obj/KCS_ship.obj",
     "kvlcc2": "hull_kvlcc2_model_obj/KVLCC2_ship.obj",
     "dtmb5415": "hull_dtmb5415_model_obj/DTMB5415_ship.obj",
 }
 SIGMA = 0.3
-
-
-def _under_keel(V: np.ndarray) -> np.ndarray:
-    """The pipeline test's three tripods under the hull (along the keel, off the centreline)."""
-    lo, hi = V.min(axis=0), V.max(axis=0)
-    c = 0.5 * (lo + hi)
-    length = hi[0] - lo[0]
-    z = lo[2] - 0.8 * (hi[2] - lo[2])
-    return np.array([[c[0] + f * length, c[1] + s * 0.3 * (hi[1] - lo[1]), z]
-                     for f, s in ((-0.3, 1.0), (0.0, -1.0), (0.3, 1.0))])
 
 
 def _cloud_and_mesh(scans, params: PipelineParams):
@@ -71,7 +63,7 @@ def real_hull(request, shared_data):
     params = PipelineParams()
     V, F = syn.load_mesh(shared_data / HULLS[request.param], unit="m")
     V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
-    scans = syn.simulate_scans(V, F, np.vstack([ring, _under_keel(V)]), points_per_view=30_000,
+    scans = syn.simulate_scans(V, F, np.vstack([ring, under_keel_stations(V)]), points_per_view=30_000,
                                noise_sigma_mm=SIGMA, outlier_fraction=0.01, seed=2)
     p, raw, n, mesh = _cloud_and_mesh(scans, params)
     res = model_hull(p, n, mesh, params.segmentation, params.sections, params.fitting)

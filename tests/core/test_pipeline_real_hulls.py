@@ -16,7 +16,7 @@ from recon_core.pipeline.filter import load_scan_points
 from recon_core.pipeline.fit import load_patches
 from recon_core.types import Mesh
 
-from .pipeline_helpers import run_job, to_truth
+from .pipeline_helpers import run_job, to_truth, under_keel_stations
 
 HULLS = {
     "kcs": "hull_kcs_model_obj/KCS_ship.obj",
@@ -25,23 +25,12 @@ HULLS = {
 }
 
 
-def _under_keel(V: np.ndarray) -> np.ndarray:
-    """Three tripods under the hull in the dock (along the keel, off the centreline), so
-    that the flat of bottom is seen at moderate incidence as a shipyard scans it."""
-    lo, hi = V.min(axis=0), V.max(axis=0)
-    c = 0.5 * (lo + hi)
-    length = hi[0] - lo[0]
-    z = lo[2] - 0.8 * (hi[2] - lo[2])
-    return np.array([[c[0] + f * length, c[1] + s * 0.3 * (hi[1] - lo[1]), z]
-                     for f, s in ((-0.3, 1.0), (0.0, -1.0), (0.3, 1.0))])
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(HULLS))
 def test_real_hull_surfaces_within_a_millimetre_of_the_design(name, shared_data, tmp_path):
     V, F = syn.load_mesh(shared_data / HULLS[name], unit="m")
     V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
-    stations = np.vstack([ring, _under_keel(V)])
+    stations = np.vstack([ring, under_keel_stations(V)])
     scans = syn.simulate_scans(V, F, stations, points_per_view=120_000, noise_sigma_mm=0.3,
                                outlier_fraction=0.01, seed=2, pose_hint_error=(2.0, 20.0))
     ws = run_job(scans, tmp_path, {"object": {"kind": "hull"}}, until="fit", fmt="e57")

@@ -30,10 +30,11 @@ from ...params.fitting import FitParams
 from ...params.sections import SectionParams, SegmentationParams
 from ...sections import offsets_table, stations, waterlines
 from ...segmentation import detect_bulb, detect_hull_axes, split_hull
+from ...segmentation.blades import voxel_components
 from ...types import Mesh, ProgressFn, invert_rigid, report_progress, transform_points
 from ..common import lsq_fit, transform_surface
 from ..result import ModelResult, Patch
-from .charts import FIT_ERRORS, fit_charts, fit_graph, voxel_components
+from .charts import FIT_ERRORS, fit_charts, fit_graph
 from .sections import DECK_NZ, SECTION_POINTS, consistent_stations, station_run
 from .sides import refine_on_points, side_runs, skin_side
 

@@ -37,6 +37,7 @@ from scipy import ndimage
 from ...errors import FittingError, ParameterError
 from ...fitting import fit_surface_uv
 from ...params.fitting import FitParams
+from ...segmentation.blades import voxel_components
 from ..common import transform_surface
 from ..result import Patch
 
@@ -56,17 +57,6 @@ FIT_ERRORS = (FittingError, ParameterError, np.linalg.LinAlgError, ValueError)
 def normal_classes(normals_h: np.ndarray) -> np.ndarray:
     """(N,) index into :data:`AXES` of the axis each (hull-frame) normal is nearest to."""
     return np.argmax(normals_h @ AXES.T, axis=1)
-
-
-def voxel_components(points: np.ndarray, voxel_mm: float) -> np.ndarray:
-    """(N,) connected-component label (from 1) of every point on a voxel grid (26-adjacency)."""
-    lo = points.min(axis=0)
-    idx = np.floor((points - lo) / voxel_mm).astype(np.int64)
-    shape = idx.max(axis=0) + 1
-    grid = np.zeros(shape, dtype=bool)
-    grid[idx[:, 0], idx[:, 1], idx[:, 2]] = True
-    labels, _ = ndimage.label(grid, structure=np.ones((3, 3, 3), dtype=bool))
-    return labels[idx[:, 0], idx[:, 1], idx[:, 2]]
 
 
 def chart_voxel(points: np.ndarray, spacing_mm: float) -> float:
@@ -133,7 +123,7 @@ def fit_charts(points_h: np.ndarray, normals_h: np.ndarray, free: np.ndarray, T_
         ids, counts = np.unique(comp, return_counts=True)
         sheet_idx = np.flatnonzero(cls_all == c)  # the class over the whole cloud: the sheets
         sheet = np.zeros(points_h.shape[0], dtype=np.int64)
-        sheet[sheet_idx] = voxel_components(points_h[sheet_idx], voxel)
+        sheet[sheet_idx] = voxel_components(points_h[sheet_idx], voxel) + 1  # 0: not the class
         for cid in ids[np.argsort(-counts)][: int((counts >= min_points).sum())]:
             m = core(members[comp == cid], c)
             base = f"{end_of(float(np.median(points_h[m, 0])))}_{names[c]}"
