@@ -111,33 +111,50 @@ class CurvePolynomials:
 
 @dataclass(frozen=True, eq=False)
 class PatchPolynomials:
-    """A non-rational tensor-product surface as one polynomial per knot cell.
+    """A tensor-product surface as one polynomial per knot cell.
 
     ``coef`` (cells, p_u + 1, (p_v + 1) d): ``coef[c].reshape(pu+1, pv+1, d)[a, b]``
-    multiplies ``s^a t^b``. Works on clamped and on unclamped (periodic) knots.
+    multiplies ``s^a t^b``. Works on clamped and on unclamped (periodic) knots. A
+    rational surface is kept in homogeneous coordinates (``w P``, ``w``: ``dim`` counts
+    the weight) and divided out on evaluation (NURBS Book eq. 4.19, quotient rule).
     """
 
     pu: _SpanPolys
     pv: _SpanPolys
     coef: np.ndarray
     dim: int
+    rational: bool = False
 
     @classmethod
     def from_surface(cls, surf: SurfaceArrays) -> PatchPolynomials:
+        ctrl = surf.ctrl
         if surf.weights is not None:
-            raise NotImplementedError("PatchPolynomials evaluates non-rational surfaces only")
+            w = np.asarray(surf.weights, dtype=float).reshape(ctrl.shape[:2])[..., None]
+            ctrl = np.concatenate([ctrl * w, w], axis=2)
         su = _SpanPolys.build(surf.degree_u, surf.knots_u)
         sv = _SpanPolys.build(surf.degree_v, surf.knots_v)
         p, q = su.degree, sv.degree
         iu = (su.span_index - p)[:, None] + np.arange(p + 1)[None, :]  # (Su, p+1)
         iv = (sv.span_index - q)[:, None] + np.arange(q + 1)[None, :]
-        blocks = surf.ctrl[iu[:, None, :, None], iv[None, :, None, :]]  # (Su, Sv, p+1, q+1, d)
+        blocks = ctrl[iu[:, None, :, None], iv[None, :, None, :]]  # (Su, Sv, p+1, q+1, d)
         C = np.einsum("ira,jsb,ijrsd->ijabd", su.M, sv.M, blocks, optimize=True)
-        d = surf.ctrl.shape[2]
-        return cls(su, sv, np.ascontiguousarray(C.reshape(-1, p + 1, (q + 1) * d)), d)
+        d = ctrl.shape[2]
+        return cls(su, sv, np.ascontiguousarray(C.reshape(-1, p + 1, (q + 1) * d)), d,
+                   surf.weights is not None)
 
     def evaluate(self, u: np.ndarray, v: np.ndarray, n_ders: int = 0) -> np.ndarray:
         """(N, 1, d) points, or (N, 3, d) ``[S, S_u, S_v]`` for ``n_ders=1`` (chunked)."""
+        H = self._evaluate_coef(u, v, n_ders)
+        if not self.rational:
+            return H
+        w = H[:, :, -1:]
+        out = np.empty((H.shape[0], H.shape[1], self.dim - 1))
+        out[:, 0] = H[:, 0, :-1] / w[:, 0]
+        for k in range(1, H.shape[1]):  # (A_k - w_k S) / w
+            out[:, k] = (H[:, k, :-1] - w[:, k] * out[:, 0]) / w[:, 0]
+        return out
+
+    def _evaluate_coef(self, u: np.ndarray, v: np.ndarray, n_ders: int) -> np.ndarray:
         u = np.asarray(u, dtype=float)
         v = np.asarray(v, dtype=float)
         n, d = u.shape[0], self.dim
@@ -158,5 +175,5 @@ class PatchPolynomials:
 
 
 def surface_eval(surf: SurfaceArrays, u: np.ndarray, v: np.ndarray, n_ders: int = 0) -> np.ndarray:
-    """(N, 1, d) points, or (N, 3, d) ``[S, S_u, S_v]`` for ``n_ders=1`` of a non-rational surface."""
+    """(N, 1, d) points, or (N, 3, d) ``[S, S_u, S_v]`` for ``n_ders=1``."""
     return PatchPolynomials.from_surface(surf).evaluate(u, v, n_ders)

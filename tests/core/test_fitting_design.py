@@ -135,6 +135,21 @@ def test_patch_polynomials_match_geomdl(pu, pv):
         np.testing.assert_allclose(ours[k, 2], ref[0][1], rtol=1e-9, atol=1e-8)
 
 
+def test_patch_polynomials_of_a_rational_surface_match_the_nurbs_evaluation():
+    """Weights are divided out with the quotient rule: points and first derivatives as
+    NURBS Book A4.4 (recon_core.bspline.surface_derivatives)."""
+    rng = np.random.default_rng(21)
+    arr = surface_from_geomdl(_geomdl_surface(rng, 3, 2))
+    w = rng.uniform(0.5, 2.0, size=arr.ctrl.shape[:2])
+    nurbs = SurfaceArrays(arr.degree_u, arr.degree_v, arr.knots_u, arr.knots_v, arr.ctrl, w)
+    u, v = rng.uniform(0, 1, 200), rng.uniform(0, 1, 200)
+    ours = PatchPolynomials.from_surface(nurbs).evaluate(u, v, 1)
+    ref = surface_derivatives(nurbs, u, v, 1)
+    np.testing.assert_allclose(ours[:, 0], ref[:, 0, 0], rtol=1e-10, atol=1e-9)
+    np.testing.assert_allclose(ours[:, 1], ref[:, 1, 0], rtol=1e-9, atol=1e-8)
+    np.testing.assert_allclose(ours[:, 2], ref[:, 0, 1], rtol=1e-9, atol=1e-8)
+
+
 def test_projection_recovers_foot_points():
     rng = np.random.default_rng(16)
     ku = kv = np.array([0, 0, 0, 0, 0.5, 1, 1, 1, 1.0])
