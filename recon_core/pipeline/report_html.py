@@ -18,89 +18,17 @@ stage does) is shown as stated.
 from __future__ import annotations
 
 import base64
-import html
-import math
 import os
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
+from .html_parts import CSS, Raw, dig, esc, first, histogram_svg, kv, pct, table
+
 DEFAULT_REQUIRED_SHARE = 0.95
 PICTURE_ORDER = ("deviation.png", "deviation_histogram.png", "body_plan.png")
 MAX_PICTURE_BYTES = 8 << 20
-
-CSS = """
-body{font:14px/1.45 system-ui,-apple-system,Segoe UI,Roboto,sans-serif;margin:0;color:#1d2733;
-background:#f4f6f8}main{max-width:1100px;margin:0 auto;padding:24px}
-h1{font-size:22px;margin:0 0 4px}h2{font-size:17px;margin:28px 0 8px;border-bottom:1px solid #d5dbe1;
-padding-bottom:4px}.sub{color:#5b6773;margin:0 0 16px}
-table{border-collapse:collapse;background:#fff;margin:6px 0 12px;font-variant-numeric:tabular-nums}
-th,td{border:1px solid #d5dbe1;padding:3px 8px;text-align:right}th{background:#e9eef3}
-td.l,th.l{text-align:left}.verdict{padding:14px 18px;border-radius:6px;font-size:16px;margin:12px 0}
-.pass{background:#dff3e4;border:1px solid #6cbf84}.fail{background:#fbe1e1;border:1px solid #d46a6a}
-.unknown{background:#eef0f3;border:1px solid #a9b3bd}.warn{color:#8a5a00}.bad{color:#b42318}
-figure{margin:8px 0 16px;background:#fff;border:1px solid #d5dbe1;padding:8px;display:inline-block;
-max-width:100%}figure img{max-width:100%;height:auto;display:block}figcaption{color:#5b6773;font-size:12px}
-ul.warn li{margin:2px 0}code{font-size:12px}
-"""
-
-
-# ------------------------------------------------------------------ small helpers
-
-def _e(x: Any) -> str:
-    return html.escape(str(x), quote=True)
-
-
-def _num(x: Any, digits: int = 3) -> str:
-    if x is None:
-        return "–"
-    if isinstance(x, bool):
-        return "yes" if x else "no"
-    if isinstance(x, int):
-        return f"{x:,}".replace(",", " ")
-    if isinstance(x, float):
-        if not math.isfinite(x):
-            return "–"
-        return f"{x:.{digits}f}"
-    return _e(x)
-
-
-def _pct(x: Any) -> str:
-    return "–" if not isinstance(x, (int, float)) else f"{100.0 * float(x):.1f} %"
-
-
-def _table(head: Sequence[str], rows: Iterable[Sequence[Any]], left: int = 1) -> str:
-    th = "".join(f'<th class="{"l" if k < left else ""}">{_e(h)}</th>' for k, h in enumerate(head))
-    body = []
-    for r in rows:
-        tds = "".join(f'<td class="{"l" if k < left else ""}">{c if isinstance(c, _Raw) else _num(c)}'
-                      "</td>" for k, c in enumerate(r))
-        body.append(f"<tr>{tds}</tr>")
-    thead = f"<thead><tr>{th}</tr></thead>" if any(head) else ""
-    return f"<table>{thead}<tbody>{''.join(body)}</tbody></table>"
-
-
-class _Raw(str):
-    """Already-escaped HTML inside a table cell."""
-
-
-def _kv(d: Mapping[str, Any]) -> str:
-    rows = [(k, _Raw(_e(v)) if isinstance(v, (dict, list)) else v) for k, v in d.items()]
-    return _table(("", "value"), rows)
-
-
-def _get(d: Any, *path: str, default: Any = None) -> Any:
-    for p in path:
-        if not isinstance(d, Mapping) or p not in d:
-            return default
-        d = d[p]
-    return d
-
-
-def _first(d: Mapping[str, Any], *keys: str) -> Any:
-    return next((d[k] for k in keys if k in d and d[k] is not None), None)
-
 
 # ------------------------------------------------------------------ verdict
 
@@ -123,10 +51,10 @@ def verdict(report: Mapping[str, Any]) -> tuple[str, str]:
     st = deviation_stats(report)
     if not st or st.get("within_tolerance") is None:
         return "unknown", "no deviation analysis in this report: no verdict"
-    tol = st.get("tolerance_mm") or _get(report, "deviation", "tolerance_mm") or \
-        _get(report, "parameters", "deviation", "tolerance_mm")
-    need = _get(report, "acceptance", "required_share") or \
-        _get(report, "parameters", "deviation", "required_share") or DEFAULT_REQUIRED_SHARE
+    tol = st.get("tolerance_mm") or dig(report, "deviation", "tolerance_mm") or \
+        dig(report, "parameters", "deviation", "tolerance_mm")
+    need = dig(report, "acceptance", "required_share") or \
+        dig(report, "parameters", "deviation", "required_share") or DEFAULT_REQUIRED_SHARE
     share = float(st["within_tolerance"])
     ok = share >= float(need)
     rng = st.get("main_range_mm")
@@ -141,9 +69,9 @@ def verdict(report: Mapping[str, Any]) -> tuple[str, str]:
 
 def _summary(report: Mapping[str, Any]) -> str:
     kind, text = verdict(report)
-    out = [f'<div class="verdict {kind}"><b>{_e(text)}</b></div>']
+    out = [f'<div class="verdict {kind}"><b>{esc(text)}</b></div>']
     facts = []
-    obj = _first(report, "object", "kind")
+    obj = first(report, "object", "kind")
     if isinstance(obj, Mapping):
         obj = obj.get("kind")
     if obj:
@@ -151,7 +79,7 @@ def _summary(report: Mapping[str, Any]) -> str:
     inputs = report.get("inputs")
     if isinstance(inputs, list):
         facts.append(("scans", len(inputs)))
-    views = _get(report, "registration", "views")
+    views = dig(report, "registration", "views")
     if isinstance(views, list):
         bad = [v for v in views if isinstance(v, Mapping) and (v.get("failed") or
                                                                 v.get("converged") is False)]
@@ -160,7 +88,7 @@ def _summary(report: Mapping[str, Any]) -> str:
     if isinstance(surfs, list):
         facts.append(("surfaces", len(surfs)))
     if facts:
-        out.append(_table(("", ""), facts))
+        out.append(table(("", ""), facts))
     return "".join(out)
 
 
@@ -175,53 +103,23 @@ def _deviation(report: Mapping[str, Any]) -> str:
     rows += [(f"percentile {k[1:]}", v) for k, v in pc.items()]
     mr = st.get("main_range_mm")
     if mr:
-        rows.append(("main range (p5 … p95)", _Raw(f"{mr[0]:+.3f} … {mr[1]:+.3f}")))
+        rows.append(("main range (p5 … p95)", Raw(f"{mr[0]:+.3f} … {mr[1]:+.3f}")))
     rows += [("tolerance ±", st.get("tolerance_mm")),
-             ("within tolerance", _Raw(_pct(st.get("within_tolerance"))))]
-    out = ["<h2>Deviation (mm, signed along the surface normal)</h2>", _table(("statistic", "mm"), rows)]
+             ("within tolerance", Raw(pct(st.get("within_tolerance"))))]
+    out = ["<h2>Deviation (mm, signed along the surface normal)</h2>", table(("statistic", "mm"), rows)]
     dev = report.get("deviation") or {}
     extra = {k: dev[k] for k in ("method", "outside_count", "unconverged_count",
                                  "surface_error_mm") if k in dev}
     if extra:
-        out.append(_kv(extra))
+        out.append(kv(extra))
     per = dev.get("per_patch") if isinstance(dev, Mapping) else None
     if isinstance(per, Mapping) and per:
         out.append("<h3>Per patch</h3>")
-        out.append(_table(("patch", "points", "min", "max", "mean", "rms", "within tol."), [
+        out.append(table(("patch", "points", "min", "max", "mean", "rms", "within tol."), [
             (n, s.get("count"), s.get("min_mm"), s.get("max_mm"), s.get("mean_mm"),
-             s.get("rms_mm"), _Raw(_pct(s.get("within_tolerance"))))
+             s.get("rms_mm"), Raw(pct(s.get("within_tolerance"))))
             for n, s in per.items() if isinstance(s, Mapping)]))
     return "".join(out)
-
-
-def histogram_svg(edges: Sequence[float], counts: Sequence[int], tol: float | None = None,
-                  width: int = 640, height: int = 220) -> str:
-    """An inline SVG bar chart of a histogram (used when no histogram picture exists)."""
-    if len(edges) != len(counts) + 1 or not counts:
-        return ""
-    lo, hi, top = float(edges[0]), float(edges[-1]), max(max(counts), 1)
-    if hi <= lo:
-        return ""
-    pad, w, h = 30, width - 40, height - 40
-
-    def x(v: float) -> float:
-        return pad + (v - lo) / (hi - lo) * w
-
-    bars = "".join(
-        f'<rect x="{x(a):.1f}" y="{10 + h - c / top * h:.1f}" width="{max(x(b) - x(a) - 1, 0.5):.1f}"'
-        f' height="{c / top * h:.1f}" fill="#4a78a8"/>'
-        for a, b, c in zip(edges[:-1], edges[1:], counts, strict=True))
-    marks = ""
-    if tol:
-        for v in (-tol, tol):
-            if lo <= v <= hi:
-                marks += (f'<line x1="{x(v):.1f}" x2="{x(v):.1f}" y1="10" y2="{10 + h}" '
-                          'stroke="#b42318" stroke-dasharray="4 3"/>')
-    axis = (f'<text x="{pad}" y="{height - 8}" font-size="11">{lo:+.3f} mm</text>'
-            f'<text x="{pad + w}" y="{height - 8}" font-size="11" text-anchor="end">'
-            f'{hi:+.3f} mm</text>')
-    return (f'<svg width="{width}" height="{height}" '
-            f'role="img" aria-label="deviation histogram">{bars}{marks}{axis}</svg>')
 
 
 def _registration(report: Mapping[str, Any]) -> str:
@@ -236,7 +134,7 @@ def _registration(report: Mapping[str, Any]) -> str:
             if not isinstance(v, Mapping):
                 continue
             t = v.get("T_world_view")
-            tr = (_Raw(" ".join(f"{float(t[r][3]):.1f}" for r in range(3)))
+            tr = (Raw(" ".join(f"{float(t[r][3]):.1f}" for r in range(3)))
                   if isinstance(t, list) and len(t) >= 3 else None)
             state = ("failed: " + str(v.get("reason") or "")) if v.get("failed") else \
                 ("converged" if v.get("converged", True) else "not converged")
@@ -247,12 +145,12 @@ def _registration(report: Mapping[str, Any]) -> str:
             cls = "bad" if v.get("failed") or v.get("converged") is False else (
                 "warn" if v.get("weakly_constrained") else "")
             rows.append((v.get("name", k), v.get("fitness"), v.get("inlier_rmse_mm"), tr,
-                         _Raw(f'<span class="{cls}">{_e(state)}</span>')))
-        out.append(_table(("view", "fitness", "inlier RMSE mm", "translation mm", "state"),
+                         Raw(f'<span class="{cls}">{esc(state)}</span>')))
+        out.append(table(("view", "fitness", "inlier RMSE mm", "translation mm", "state"),
                           rows))
     pairs = reg.get("pairs")
     if isinstance(pairs, list) and pairs:
-        out.append(_table(("pair", "overlap", "residual mm", "used"), [
+        out.append(table(("pair", "overlap", "residual mm", "used"), [
             (f"{p.get('i')} – {p.get('j')}", p.get("overlap"), p.get("residual_mm"),
              p.get("used")) for p in pairs if isinstance(p, Mapping)]))
     out.append(_warnings(reg.get("warnings")))
@@ -262,9 +160,9 @@ def _registration(report: Mapping[str, Any]) -> str:
 def _warnings(ws: Any, title: str = "") -> str:
     if not isinstance(ws, list) or not ws:
         return ""
-    items = "".join(f"<li>{_e(w.get('message', w) if isinstance(w, Mapping) else w)}</li>"
+    items = "".join(f"<li>{esc(w.get('message', w) if isinstance(w, Mapping) else w)}</li>"
                     for w in ws)
-    return f"{f'<h2>{_e(title)}</h2>' if title else ''}<ul class=\"warn\">{items}</ul>"
+    return f"{f'<h2>{esc(title)}</h2>' if title else ''}<ul class=\"warn\">{items}</ul>"
 
 
 def _processing(report: Mapping[str, Any]) -> str:
@@ -275,26 +173,26 @@ def _processing(report: Mapping[str, Any]) -> str:
         per = filt.get("views") or filt.get("per_view")
         if isinstance(per, list) and per and isinstance(per[0], Mapping):
             keys = [k for k in per[0] if not isinstance(per[0][k], (dict, list))]
-            out.append(_table(keys, [[v.get(k) for k in keys] for v in per]))
+            out.append(table(keys, [[v.get(k) for k in keys] for v in per]))
         merged = filt.get("merged")
         if isinstance(merged, Mapping):
-            out.append(_kv({f"merged: {k}": v for k, v in merged.items()
+            out.append(kv({f"merged: {k}": v for k, v in merged.items()
                             if not isinstance(v, (dict, list))}))
             steps = [x for x in merged.get("steps") or [] if isinstance(x, Mapping)]
             if steps:
-                out.append(_table(("merged cloud step", "points in", "removed", "s"), [
+                out.append(table(("merged cloud step", "points in", "removed", "s"), [
                     (x.get("name"), x.get("n_in"), x.get("n_removed"), x.get("seconds"))
                     for x in steps]))
     mesh = report.get("mesh")
     if isinstance(mesh, Mapping):
-        out += ["<h2>Mesh</h2>", _kv({k: v for k, v in mesh.items()
+        out += ["<h2>Mesh</h2>", kv({k: v for k, v in mesh.items()
                                        if not isinstance(v, (dict, list))})]
     surfs = report.get("surfaces")
     if isinstance(surfs, list) and surfs:
-        out += ["<h2>Surfaces</h2>", _table(("surface", "degree", "control points", "rms mm",
+        out += ["<h2>Surfaces</h2>", table(("surface", "degree", "control points", "rms mm",
                                              "max mm"), [
-            (s.get("name"), _Raw(_pair(s, "degree")), _Raw(_pair(s, "n_ctrl")), s.get("rms_mm"),
-             _first(s, "max_deviation_mm", "max_mm")) for s in surfs if isinstance(s, Mapping)])]
+            (s.get("name"), Raw(_pair(s, "degree")), Raw(_pair(s, "n_ctrl")), s.get("rms_mm"),
+             first(s, "max_deviation_mm", "max_mm")) for s in surfs if isinstance(s, Mapping)])]
     return "".join(out)
 
 
@@ -304,26 +202,26 @@ def _pair(s: Mapping[str, Any], key: str) -> str:
     if v is None and (f"{key}_u" in s or f"{key}_v" in s):
         v = (s.get(f"{key}_u"), s.get(f"{key}_v"))
     if isinstance(v, (list, tuple)):
-        return " × ".join(_e(x) for x in v)
-    return "–" if v is None else _e(v)
+        return " × ".join(esc(x) for x in v)
+    return "–" if v is None else esc(v)
 
 
 def _propeller(report: Mapping[str, Any]) -> str:
     p = report.get("propeller")
     if not isinstance(p, Mapping):
         return ""
-    facts = [(label, _first(p, *keys)) for label, keys in (
+    facts = [(label, first(p, *keys)) for label, keys in (
         ("blades Z", ("Z", "n_blades", "blades")), ("diameter D mm", ("D", "diameter_mm", "D_mm")),
         ("hub radius mm", ("hub_radius_mm", "hub_radius")),
         ("right-handed", ("right_handed",)))]
-    out = ["<h2>Propeller</h2>", _table(("", ""), [f for f in facts if f[1] is not None])]
-    secs = _first(p, "sections", "blade", "blade_parameters")
+    out = ["<h2>Propeller</h2>", table(("", ""), [f for f in facts if f[1] is not None])]
+    secs = first(p, "sections", "blade", "blade_parameters")
     if isinstance(secs, list) and secs:
         cols: tuple[tuple[str, str], ...] = (("r/R", "r_over_R"), ("chord mm", "chord_mm"), ("pitch mm", "pitch_mm"),
             ("P/D", "pitch_over_D"), ("rake mm", "rake_mm"), ("skew °", "skew_deg"),
             ("thickness mm", "max_thickness_mm"), ("camber mm", "max_camber_mm"))
         cols = tuple(c for c in cols if any(isinstance(s, Mapping) and c[1] in s for s in secs))
-        out.append(_table([c[0] for c in cols], [[s.get(c[1]) for c in cols] for s in secs
+        out.append(table([c[0] for c in cols], [[s.get(c[1]) for c in cols] for s in secs
                                                  if isinstance(s, Mapping)], left=0))
     return "".join(out)
 
@@ -335,13 +233,13 @@ def _hull(report: Mapping[str, Any]) -> str:
     out = ["<h2>Hull</h2>"]
     scalars = {k: v for k, v in h.items() if isinstance(v, (int, float, str))}
     if scalars:
-        out.append(_kv(scalars))
+        out.append(kv(scalars))
     off = h.get("offsets")
     if isinstance(off, Mapping) and off.get("half_breadth_mm"):
         xs, zs, hb = off.get("x_mm", []), off.get("z_mm", []), off["half_breadth_mm"]
         out.append("<h3>Offsets table: half-breadths (mm) at stations x and waterlines z</h3>")
-        out.append(_table(["x \\ z"] + [f"{z:.0f}" for z in zs],
-                          [[_Raw(f"{x:.0f}")] + [None if v is None else float(v) for v in row]
+        out.append(table(["x \\ z"] + [f"{z:.0f}" for z in zs],
+                          [[Raw(f"{x:.0f}")] + [None if v is None else float(v) for v in row]
                            for x, row in zip(xs, hb, strict=False)], left=1))
     return "".join(out)
 
@@ -358,7 +256,7 @@ def _pictures(report: Mapping[str, Any], artifact_dir: Path) -> str:
         if len(data) > MAX_PICTURE_BYTES or not data.startswith(b"\x89PNG"):
             continue
         uri = "data:image/png;base64," + base64.b64encode(data).decode()
-        out.append(f'<figure><img src="{uri}" alt="{_e(n)}"><figcaption>{_e(n)}</figcaption>'
+        out.append(f'<figure><img src="{uri}" alt="{esc(n)}"><figcaption>{esc(n)}</figcaption>'
                    "</figure>")
     st = deviation_stats(report) or {}
     hist = st.get("histogram") or {}
@@ -389,23 +287,23 @@ def _artifacts(report: Mapping[str, Any], artifact_dir: Path) -> str:
     for n in seen:
         p = artifact_dir / n
         size = p.stat().st_size if p.is_file() else None
-        rows.append((_Raw(f'<a href="{_e(quote(n))}">{_e(n)}</a>'), size))
-    return "<h2>Files</h2>" + _table(("file", "bytes"), rows)
+        rows.append((Raw(f'<a href="{esc(quote(n))}">{esc(n)}</a>'), size))
+    return "<h2>Files</h2>" + table(("file", "bytes"), rows)
 
 
 def _provenance(report: Mapping[str, Any]) -> str:
     out = []
     inputs = report.get("inputs")
     if isinstance(inputs, list) and inputs:
-        out += ["<h2>Inputs</h2>", _table(("scan", "bytes", "unit", "sha256"), [
-            (i.get("name"), i.get("size"), i.get("unit"), _Raw(f"<code>{_e(i.get('sha256'))}</code>"))
+        out += ["<h2>Inputs</h2>", table(("scan", "bytes", "unit", "sha256"), [
+            (i.get("name"), i.get("size"), i.get("unit"), Raw(f"<code>{esc(i.get('sha256'))}</code>"))
             for i in inputs if isinstance(i, Mapping)])]
     timings = report.get("timings")
     if isinstance(timings, Mapping) and timings:
-        out += ["<h2>Timings (s)</h2>", _table(("stage", "s"), list(timings.items()))]
-    versions = _first(report, "library_versions", "versions")
+        out += ["<h2>Timings (s)</h2>", table(("stage", "s"), list(timings.items()))]
+    versions = first(report, "library_versions", "versions")
     if isinstance(versions, Mapping) and versions:
-        out += ["<h2>Library versions</h2>", _kv(versions)]
+        out += ["<h2>Library versions</h2>", kv(versions)]
     return "".join(out)
 
 
@@ -415,10 +313,10 @@ def render_report_html(report: Mapping[str, Any], artifact_dir: str | os.PathLik
     ``report`` is the parsed ``report.json``; ``artifact_dir`` the directory holding
     the artifacts (pictures are read from it, files are linked relative to it)."""
     d = Path(artifact_dir)
-    obj = _get(report, "object", "kind") or report.get("object") or ""
+    obj = dig(report, "object", "kind") or report.get("object") or ""
     title = f"hullscan report{f' – {obj}' if isinstance(obj, str) and obj else ''}"
-    job = report.get("job_id") or _get(report, "job", "id")
-    sub = " · ".join(_e(x) for x in (
+    job = report.get("job_id") or dig(report, "job", "id")
+    sub = " · ".join(esc(x) for x in (
         f"job {job}" if job else None, report.get("created_at") or report.get("created"),
         f"report v{report['report_version']}" if "report_version" in report else None) if x)
     parts = [_summary(report), _warnings(report.get("warnings"), "Warnings"),
@@ -427,5 +325,5 @@ def render_report_html(report: Mapping[str, Any], artifact_dir: str | os.PathLik
              _provenance(report)]
     return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
             f"<meta name=\"viewport\" content=\"width=device-width,initial-scale=1\">"
-            f"<title>{_e(title)}</title><style>{CSS}</style></head><body><main>"
-            f"<h1>{_e(title)}</h1><p class=\"sub\">{sub}</p>{''.join(parts)}</main></body></html>")
+            f"<title>{esc(title)}</title><style>{CSS}</style></head><body><main>"
+            f"<h1>{esc(title)}</h1><p class=\"sub\">{sub}</p>{''.join(parts)}</main></body></html>")
