@@ -22,31 +22,21 @@ import json
 import os
 import time
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
 import httpx
 
-from .errors import ApiError, ClientError, TransferError, WaitTimeout
+from .errors import ApiError, ClientError, TransferError, WaitTimeout, api_error, response_body
 from .resume import ResumeStore
 from .sse import parse_sse
+from .transfer import BytesProgress, file_sha256, stream_to_part
 from .types import ArtifactInfo, JobEvent, JobInfo, JobProgress, UploadInfo
 
-BytesProgress = Callable[[int, int], None]
-"""``(bytes_done, bytes_total)`` of an upload or download."""
 JobProgressFn = Callable[[JobProgress], None]
 
 DEFAULT_CHUNK = 8 << 20
 RETRYABLE = (httpx.TransportError,)
-
-
-def file_sha256(path: Path, chunk: int = 1 << 20) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while block := f.read(chunk):
-            h.update(block)
-    return h.hexdigest()
 
 
 class Client:
@@ -89,7 +79,7 @@ class Client:
                 continue
             if r.status_code in ok:
                 return r
-            raise _api_error(r)
+            raise api_error(r)
         raise AssertionError("unreachable")
 
     # ------------------------------------------------------------ uploads
@@ -159,11 +149,11 @@ class Client:
                     time.sleep(min(0.2 * 2 ** failures, 5.0))
                     off = self._offset(up.id)
                     continue
-                if r.status_code == 409 and _body(r).get("code") == "offset_mismatch":
+                if r.status_code == 409 and response_body(r).get("code") == "offset_mismatch":
                     off = self._offset(up.id)  # another attempt got further: follow it
                     continue
                 if r.status_code != 200:
-                    raise _api_error(r)
+                    raise api_error(r)
                 off, failures = int(r.json()["received"]), 0
 
     def _offset(self, upload_id: str) -> int:
@@ -242,7 +232,7 @@ class Client:
                               timeout=httpx.Timeout(30.0, read=60.0)) as r:
             if r.status_code != 200:
                 r.read()
-                raise _api_error(r)
+                raise api_error(r)
             yield from parse_sse(r.iter_lines())
 
     def wait(self, job_id: str, *, timeout: float | None = None,
@@ -313,7 +303,8 @@ class Client:
             headers = {"Range": f"bytes={have}-", "If-Range": f'"{art.sha256}"'} \
                 if 0 < have < art.size else {}
             try:
-                digest = self._fetch(art, part, have if headers else 0, headers, progress)
+                digest = stream_to_part(self.http, art, part, have if headers else 0, headers,
+                                        progress)
                 break
             except RETRYABLE as e:
                 if attempt == self.retries:
@@ -324,37 +315,6 @@ class Client:
             raise TransferError(f"{name}: downloaded bytes do not match the artifact's sha256")
         os.replace(part, target)
         return target
-
-    def _fetch(self, art: ArtifactInfo, part: Path, have: int, headers: dict[str, str],
-               progress: BytesProgress | None) -> str:
-        """Stream the artifact into ``part`` (appending after ``have`` bytes on a 206);
-        returns the sha256 of the whole file, hashed as it arrives."""
-        h = hashlib.sha256()
-        with self.http.stream("GET", art.url, headers=headers) as r:
-            if r.status_code == 200:
-                have, mode = 0, "wb"
-            elif r.status_code == 206:
-                mode = "ab"
-                with open(part, "rb") as old:
-                    while block := old.read(1 << 20):
-                        h.update(block)
-            else:
-                r.read()
-                raise _api_error(r)
-            # hash block k in a thread (hashlib releases the GIL) while block k + 1 arrives
-            with open(part, mode) as f, ThreadPoolExecutor(1) as pool:
-                pending = None
-                for block in r.iter_bytes(1 << 20):
-                    f.write(block)
-                    if pending is not None:
-                        pending.result()
-                    pending = pool.submit(h.update, block)
-                    have += len(block)
-                    if progress:
-                        progress(have, art.size)
-                if pending is not None:
-                    pending.result()
-        return h.hexdigest()
 
     def download_all(self, job_id: str, dest: str | os.PathLike[str], *,
                      progress: Callable[[str, int, int], None] | None = None) -> list[Path]:
@@ -383,19 +343,3 @@ def _apply(state: dict[str, Any], ev: JobEvent) -> None:
         state["progress"] = d.get("progress") or state["progress"]
         state["stage"] = d.get("stage") or state["stage"]
         state["stage_progress"], state["message"] = d.get("stage_progress"), d.get("message")
-
-
-def _body(r: httpx.Response) -> dict[str, Any]:
-    try:
-        r.read()
-        b = r.json()
-        return b if isinstance(b, dict) else {}
-    except (ValueError, httpx.ResponseNotRead):
-        return {}
-
-
-def _api_error(r: httpx.Response) -> ApiError:
-    b = _body(r)
-    return ApiError(r.status_code, str(b.get("code") or f"http_{r.status_code}"),
-                    str(b.get("message") or r.reason_phrase or "error"),
-                    offset=b.get("offset"), detail=b.get("detail"))

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from typing import Any
 
+import httpx
+
 
 class ClientError(Exception):
     """Base class of the client's errors."""
@@ -36,3 +38,21 @@ class WaitTimeout(ClientError):
     def __init__(self, message: str, job: Any = None) -> None:
         self.job = job
         super().__init__(message)
+
+
+def response_body(r: httpx.Response) -> dict[str, Any]:
+    """The JSON object of an answer ({} if it is not one)."""
+    try:
+        r.read()
+        b = r.json()
+        return b if isinstance(b, dict) else {}
+    except (ValueError, httpx.ResponseNotRead):
+        return {}
+
+
+def api_error(r: httpx.Response) -> ApiError:
+    """The :class:`ApiError` of an error answer (its body's ``code`` and ``message``)."""
+    b = response_body(r)
+    return ApiError(r.status_code, str(b.get("code") or f"http_{r.status_code}"),
+                    str(b.get("message") or r.reason_phrase or "error"),
+                    offset=b.get("offset"), detail=b.get("detail"))
