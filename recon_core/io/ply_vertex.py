@@ -3,17 +3,23 @@
 The vertex block is a packed array of records (Turk 1994: one record per vertex,
 properties in header order, no padding). Each output is allocated once in its final
 layout (points / normals ``(N, 3)`` float64 C-contiguous, scalars ``(N,)``) and
-filled chunk by chunk: for every chunk of ``CHUNK_RECORDS`` records (input and
-outputs well inside one core's L2) the records are read once from the mapped file
+filled chunk by chunk: for every chunk of ``CHUNK_RECORDS`` records (``CHUNK_BYTES``
+of input for wider records; input and outputs well inside one core's L2) the records are read once from the mapped file
 and cast straight into the outputs:
 
-- a coordinate trio is one structured-to-structured ``np.copyto(..., casting="unsafe")``
-  from a view of the records keeping only those three fields (any type, order or byte
-  order) into the (m, 3) float64 rows viewed as three float64 fields: one write per
-  output byte, no float32 intermediate. Of the numpy kernels we measured it is the
-  fastest: a 2-D ``(m, 3)`` cast runs numpy's inner loop 3 elements at a time (2.7x
-  slower in cache), per-column casts are 1.2x slower, a contiguous cast followed by
-  a split or a ``take`` 1.5-2.3x;
+- a coordinate trio that is not native float64 (float32, big-endian, integers, mixed) is one
+  structured-to-structured ``np.copyto(..., casting="unsafe")`` from a view of the
+  records keeping only those three fields (any type, order or byte order) into the
+  (m, 3) float64 rows viewed as three float64 fields: one write per output byte, no
+  float32 intermediate. Of the numpy kernels we measured it is the fastest: a 2-D
+  ``(m, 3)`` cast runs numpy's inner loop 3 elements at a time (2.7x slower in
+  cache), per-column casts are 1.2x slower, a contiguous cast followed by a split or
+  a ``take`` 1.5-2.3x, ``np.positive``/``einsum`` with ``dtype=float64`` 4-5x;
+- a native float64 trio is a copy, done as three strided column copies: numpy's
+  structured copy between equal field types takes a slow path (4-5x slower than its
+  own float32 cast), and its strided 8-byte copies are 3x slower on unaligned fields
+  (a header of any length leaves the records unaligned), so such chunks are first
+  copied (one ``memcpy``) into an aligned per-thread buffer;
 - the unit scale (metres -> mm, ...) is applied in place to the chunk just written,
   while it is in cache (a ``multiply`` straight from the strided source is 1.2x slower);
 - the finiteness test is the sum of the chunk (a sum is finite only if every term
@@ -22,14 +28,19 @@ and cast straight into the outputs:
 
 We do not hand out column views of one (N, P) float64 block although that cast is
 cheaper: strided points cost Open3D's ``Vector3dVector`` several times more, paid by
-every later stage. ``CONVERT_THREADS`` workers take interleaved chunks (numpy
-releases the GIL in these casts); they shorten the conversion only when a core is
-free. ``bench/bench_io.py`` measures all this against ``numpy.fromfile``.
+every later stage. ``CONVERT_THREADS`` workers take blocks of chunks, the next free
+block first (numpy releases the GIL in these casts); they shorten the conversion only
+when a core is free. Reading the block with ``os.preadv`` into an L2-sized buffer
+instead of through the map, and ``madvise`` (``WILLNEED``, ``POPULATE_READ``) on the
+map, were measured and gave nothing: the map's page faults cost ~0.4 ms per 24 MB
+(the kernel maps 16 pages a fault), a ``pread`` copies the same bytes in the kernel
+instead. ``bench/bench_io.py`` measures all this against ``numpy.fromfile``.
 """
 
 from __future__ import annotations
 
 import os
+import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -45,6 +56,15 @@ CHUNK_RECORDS = 1 << 13
 #: ``THREAD_MIN_RECORDS`` records are converted in the calling thread.
 CONVERT_THREADS = min(2, len(os.sched_getaffinity(0))) if hasattr(os, "sched_getaffinity") else 1
 THREAD_MIN_RECORDS = 1 << 18
+#: Threads take the chunks in blocks of this many records, the next free block
+#: first: a thread that is descheduled (the machine is shared) leaves its blocks to
+#: the other instead of making the caller wait, and the threads' outputs lie apart
+#: (no two threads fault in the same 2 MiB page of an output).
+BLOCK_RECORDS = 1 << 16
+
+#: Source bytes per chunk: records wider than 24 bytes get proportionally fewer per
+#: chunk (4096 float64 xyz + normals), so input and outputs stay in L2.
+CHUNK_BYTES = 24 * CHUNK_RECORDS
 
 _POOL: ThreadPoolExecutor | None = None
 
@@ -65,6 +85,28 @@ def _forget_pool() -> None:
 
 if hasattr(os, "register_at_fork"):
     os.register_at_fork(after_in_child=_forget_pool)
+
+
+class _Blocks:
+    """Chunk starts handed out block by block to whichever thread asks first."""
+
+    def __init__(self, starts: range, per_block: int):
+        self._starts, self._per, self._next = starts, per_block, 0
+        self._lock = threading.Lock()
+
+    def chunks(self):
+        while True:
+            with self._lock:
+                b = self._next
+                self._next += self._per
+            if b >= len(self._starts):
+                return
+            yield from self._starts[b : b + self._per]
+
+
+def _chunk_records(itemsize: int) -> int:
+    """Records per chunk: ``CHUNK_RECORDS``, fewer for records over 24 bytes."""
+    return max(1, min(CHUNK_RECORDS, CHUNK_BYTES // max(itemsize, 1)))
 
 
 def _fields(rec: np.dtype, names) -> np.dtype:
@@ -91,14 +133,17 @@ def convert_vertices(
     n = vertex.count
     rec = vertex.record_dtype()
     recs = np.ndarray((n,), dtype=rec, buffer=u8, offset=offset)
-    trios: list = []  # (field-view dtype of the source, (N, 3) output, its 3-field view, scale)
+    # (field-view dtype of the source, field names, (N, 3) output, its 3-field view,
+    #  scale, "copy" | "cast")
+    trios: list = []
     columns: list = []  # (field name, (N,) output)
     out: dict = {"extra": {}}
 
     def trio(key, names3, scale):
         dst = np.empty((n, 3))
         f8 = np.dtype([(c, np.float64) for c in names3])
-        trios.append((_fields(rec, names3), dst, dst.view(f8).reshape(n), scale))
+        kind = "copy" if all(rec.fields[c][0] == np.float64 for c in names3) else "cast"
+        trios.append((_fields(rec, names3), names3, dst, dst.view(f8).reshape(n), scale, kind))
         out[key] = dst
 
     def column(name, dtype):
@@ -120,14 +165,30 @@ def convert_vertices(
     kinds = {rec.fields[c][0].kind for k in ("points", "normals") for c in roles.get(k, ())}
     check = "f" in kinds  # integers (even scaled) are always finite
 
+    # Native float64 trios are plain copies: numpy's structured copy between equal
+    # field types is 4-5x slower than its cast, and its strided 8-byte copies want
+    # aligned fields, so those chunks are first copied (memcpy) to an aligned buffer.
+    staged = any(t[-1] == "copy" for t in trios)
+    step = _chunk_records(rec.itemsize)
+
     def run(starts) -> float:
         total = 0.0
+        stage = np.empty(step if staged else 0, dtype=rec)  # 8-byte aligned
+        stage_u8 = stage.view(np.uint8)
         with np.errstate(over="ignore", invalid="ignore"):  # thread-local: set per worker
             for s in starts:
-                e = min(s + CHUNK_RECORDS, n)
+                e = min(s + step, n)
                 src = recs[s:e]
-                for sdt, dst, dview, scale in trios:
-                    np.copyto(dview[s:e], src.view(sdt), casting="unsafe")
+                if staged:
+                    np.copyto(stage_u8[: (e - s) * rec.itemsize], src.view(np.uint8))
+                    src = stage[: e - s]
+                for sdt, names3, dst, dview, scale, kind in trios:
+                    if kind == "copy":
+                        rows = dst[s:e]
+                        for j, c in enumerate(names3):
+                            np.copyto(rows[:, j], src[c])
+                    else:
+                        np.copyto(dview[s:e], src.view(sdt), casting="unsafe")
                     if scale != 1.0:
                         np.multiply(dst[s:e], scale, out=dst[s:e])
                     if check:
@@ -136,12 +197,13 @@ def convert_vertices(
                     np.copyto(dst[s:e], src[name], casting="unsafe")
         return total
 
-    starts = range(0, n, CHUNK_RECORDS)
+    starts = range(0, n, step)
     threads = CONVERT_THREADS if n >= THREAD_MIN_RECORDS else 1
     if threads > 1:
-        others = [_pool().submit(run, starts[k::threads]) for k in range(1, threads)]
+        pending = _Blocks(starts, max(1, BLOCK_RECORDS // step))
+        others = [_pool().submit(run, pending.chunks()) for _ in range(1, threads)]
         try:
-            total = run(starts[0::threads])
+            total = run(pending.chunks())
         finally:  # never return (or raise) while a worker still writes the outputs
             rest = [f.result() for f in others]
         total += sum(rest)
