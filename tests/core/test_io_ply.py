@@ -361,3 +361,135 @@ def test_threaded_read_after_fork(tmp_path, monkeypatch):
         pytest.fail("the threaded read hung in the forked child")
     assert child.exitcode == 0
     assert queue.get(timeout=5) == float(v.points.sum())
+
+
+# --------------------------------------------------------------------------- float64 copy path
+
+
+def _double_records(n: int, order: str, pad: int, seed: int = 5) -> np.ndarray:
+    """Double x/y/z out of order between other properties, double normals: the copy path
+    (native order) or the cast path (big-endian); ``pad`` uchar properties in front
+    shift the doubles off 8-byte alignment."""
+    rng = np.random.default_rng(seed)
+    fields = [(f"p{k}", "u1") for k in range(pad)]
+    fields += [
+        ("y", order + "f8"),
+        ("nz", order + "f8"),
+        ("q", order + "f4"),
+        ("x", order + "f8"),
+        ("nx", order + "f8"),
+        ("ny", order + "f8"),
+        ("z", order + "f8"),
+    ]
+    rec = np.zeros(n, dtype=fields)
+    for c in ("x", "y", "z", "nx", "ny", "nz"):
+        rec[c] = rng.normal(size=n) * 1.0e3
+    edge = [-0.0, 5e-324, -1.7976931348623157e308]  # signed zero, subnormal, -max
+    rec["x"][: len(edge)] = edge[:n]
+    rec["q"] = rng.random(n)
+    for k in range(pad):
+        rec[f"p{k}"] = (np.arange(n) + k) % 256
+    return rec
+
+
+@pytest.mark.parametrize("order", ["<", ">"])
+@pytest.mark.parametrize("pad", [0, 3])
+def test_double_records_bit_for_bit(tmp_path, conversion, order, pad):
+    """Double coordinates come out bit for bit (signed zero, subnormal, extremes), in
+    the header's x/y/z order, aligned in the file or not, over many chunks and threads."""
+    n = 1001
+    rec = _double_records(n, order, pad)
+    (v,) = read_scan(write(tmp_path / "d.ply", _ply_of(rec, order)))
+    for got, names in ((v.points, "xyz"), (v.normals, ("nx", "ny", "nz"))):
+        want = np.stack([rec[c].astype(np.float64) for c in names], axis=1)
+        assert got.tobytes() == want.tobytes()
+        assert got.dtype == np.float64 and got.flags.c_contiguous and got.shape == (n, 3)
+    assert np.signbit(v.points[0, 0]) and v.points[1, 0] == 5e-324
+    np.testing.assert_array_equal(v.meta["scalars"]["q"], rec["q"])
+    for k in range(pad):
+        np.testing.assert_array_equal(v.meta["scalars"][f"p{k}"], (np.arange(n) + k) % 256)
+
+
+def test_double_records_scaled_and_nonfinite(tmp_path, conversion):
+    """The copy path applies the unit scale to the points only and keeps the finite
+    check: NaN / inf rows anywhere are dropped, a non-finite normal is an error."""
+    n = 1001
+    rec = _double_records(n, "<", 1)
+    rec["x"][:3] = 1.0
+    bad = [0, 36, 37, 999, 1000]  # first row, both sides of a 37-chunk boundary, last rows
+    rec["x"][bad[0]], rec["y"][bad[1]], rec["z"][bad[2]] = np.nan, np.inf, -np.inf
+    rec["x"][bad[3]], rec["z"][bad[4]] = -np.inf, np.nan
+    (v,) = read_scan(write(tmp_path / "dn.ply", _ply_of(rec, "<")), unit="m")
+    keep = np.setdiff1d(np.arange(n), bad)
+    assert v.meta["n_dropped_nonfinite"] == len(bad) and len(v) == n - len(bad)
+    want = np.stack([rec[c][keep] for c in "xyz"], axis=1) * 1000.0
+    assert v.points.tobytes() == want.tobytes()
+    np.testing.assert_array_equal(v.normals[:, 0], rec["nx"][keep])
+    rec["ny"][500] = np.inf
+    with pytest.raises(ScanReadError, match="non-finite normals"):
+        read_scan(write(tmp_path / "dnn.ply", _ply_of(rec, "<")))
+
+
+@pytest.mark.parametrize("n", [37 * 27, 37 * 27 + 1, 36, 1])
+def test_chunk_boundaries(tmp_path, monkeypatch, n):
+    """Exact multiples of the chunk, one record over, less than one chunk, one record;
+    float32 and float64 records, one and two threads, blocks of one and two chunks."""
+    from recon_core.io import ply_vertex
+
+    monkeypatch.setattr(ply_vertex, "CHUNK_RECORDS", 37)
+    monkeypatch.setattr(ply_vertex, "THREAD_MIN_RECORDS", 0)
+    rec32 = _mixed_records(n, "<")
+    rec64 = _double_records(n, "<", 0)
+    for threads, block in ((1, 37), (2, 37), (2, 74)):
+        monkeypatch.setattr(ply_vertex, "CONVERT_THREADS", threads)
+        monkeypatch.setattr(ply_vertex, "BLOCK_RECORDS", block)
+        for rec in (rec32, rec64):
+            (v,) = read_scan(write(tmp_path / "b.ply", _ply_of(rec, "<")))
+            want = np.stack([rec[c].astype(np.float64) for c in "xyz"], axis=1)
+            assert v.points.tobytes() == want.tobytes(), (threads, block, rec.dtype)
+
+
+def test_wide_records_get_fewer_per_chunk():
+    from recon_core.io import ply_vertex
+
+    assert ply_vertex._chunk_records(24) == ply_vertex.CHUNK_RECORDS
+    assert ply_vertex._chunk_records(12) == ply_vertex.CHUNK_RECORDS
+    assert ply_vertex._chunk_records(48) == ply_vertex.CHUNK_RECORDS // 2
+    assert ply_vertex._chunk_records(10**9) == 1
+
+
+def test_blocks_hand_out_every_chunk_once():
+    """Threads pulling blocks from one _Blocks see every chunk start exactly once."""
+    import threading
+
+    from recon_core.io.ply_vertex import _Blocks
+
+    starts = range(0, 10_007, 7)
+    blocks = _Blocks(starts, 3)
+    seen: list[list[int]] = [[] for _ in range(4)]
+
+    def pull(k):
+        for s in blocks.chunks():
+            seen[k].append(s)
+
+    workers = [threading.Thread(target=pull, args=(k,)) for k in range(4)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    assert sorted(s for part in seen for s in part) == list(starts)
+    for part in seen:  # each thread's chunks come in whole blocks of 3 (the last: 2)
+        for i in range(0, len(part), 3):
+            assert np.all(np.diff(part[i : i + 3]) == 7)
+
+
+@pytest.mark.parametrize("ptype", ["float", "double"])
+def test_truncated_binary_vertex_block_names_the_file(tmp_path, ptype):
+    """A vertex block shorter than the header promises is a ScanReadError naming the
+    file, on both conversion paths."""
+    pts, nrm, inten = _cloud(100)
+    data = _binary("<", pts, nrm, inten, ptype)
+    f = write(tmp_path / f"cut_{ptype}.ply", data[:-5])
+    with pytest.raises(ScanReadError, match="truncated") as err:
+        read_scan(f)
+    assert err.value.path == str(f) and str(f) in str(err.value)
