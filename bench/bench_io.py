@@ -16,18 +16,27 @@ spreads the noise evenly), the median of ``REPEATS`` runs of:
   with the unit scale;
 - ``open3d``: ``open3d.io.read_point_cloud`` plus ``np.asarray`` of points/normals.
 
+With ``--ideas`` (1 M points only) it also times other ways to get the bytes to the
+same chunk loop (float32: the reader's structured cast; float64: aligned column
+copies), one thread, each against the same loop reading the ``mmap`` (``idea mmap``):
+``idea preadv``, the vertex block read chunk by chunk with ``os.preadv`` into one
+reusable L2-sized buffer (no page faults on a map, an aligned source); ``idea
+populate``, the map prefaulted by ``madvise(MADV_POPULATE_READ)``; ``idea
+willneed``, ``madvise`` ``MADV_WILLNEED`` then ``MADV_SEQUENTIAL``.
+
 Each method is timed by wall clock (the bar) and by process CPU time (user + system
 of all threads: what the method costs, nearly free of the preemption a loaded
 machine adds to the wall clock). The machine load (load average, share of idle CPU
 during the run) is recorded with the figures.
 
-Run: ``.venv/bin/python bench/bench_io.py`` (``taskset -c 0,1`` to pin it); writes
-``bench/results/io.json``.
+Run: ``.venv/bin/python bench/bench_io.py [--ideas]`` (``taskset -c 0,1`` to pin it);
+writes ``bench/results/io.json``.
 """
 
 from __future__ import annotations
 
 import json
+import mmap
 import os
 import platform
 import statistics
@@ -99,7 +108,98 @@ def with_threads(k: int, fn):
     return run
 
 
-def bench_file(path: Path, n: int, offset: int, dtype: str, with_o3d: bool) -> dict:
+MADV_POPULATE_READ = 22  # Linux 5.14
+
+
+def _cast_loop(n: int, rec: np.dtype, chunks) -> tuple[np.ndarray, np.ndarray]:
+    """The reader's chunk loop (casts or aligned column copies, finiteness sums) over
+    ``chunks``: an iterator of (start, end, (m,) record array)."""
+    p, q = np.empty((n, 3)), np.empty((n, 3))
+    f3 = np.dtype([(c, np.float64) for c in "xyz"])
+    views = []
+    for dst, names in ((p, ("x", "y", "z")), (q, ("nx", "ny", "nz"))):
+        sdt = np.dtype(
+            {
+                "names": list(names),
+                "formats": [rec.fields[c][0] for c in names],
+                "offsets": [rec.fields[c][1] for c in names],
+                "itemsize": rec.itemsize,
+            }
+        )
+        views.append((dst, dst.view(f3).reshape(n), names, sdt))
+    copy = rec.fields["x"][0] == np.float64
+    total = 0.0
+    for s, e, src in chunks:
+        for dst, dview, names, sdt in views:
+            if copy:
+                for j, c in enumerate(names):
+                    np.copyto(dst[s:e, j], src[c])
+            else:
+                np.copyto(dview[s:e], src.view(sdt), casting="unsafe")
+            total += float(np.add.reduce(dst[s:e], axis=None))
+    assert np.isfinite(total)
+    return p, q
+
+
+def idea_methods(path: Path, n: int, offset: int, rec: np.dtype) -> dict:
+    """Other ways to get the vertex bytes to the same chunk loop (``--ideas``)."""
+    step = ply_vertex._chunk_records(rec.itemsize)
+
+    def from_map(*advice: int):
+        def run():
+            with open(path, "rb") as f:
+                mm = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
+            for a in advice:
+                mm.madvise(a)
+            stage = np.empty(step, dtype=rec)
+            stage_u8 = stage.view(np.uint8)
+            staged = rec.fields["x"][0] == np.float64
+
+            def chunks(recs):
+                for s in range(0, n, step):
+                    e = min(s + step, n)
+                    if staged:  # as the reader: float64 chunks go through an aligned copy
+                        np.copyto(stage_u8[: (e - s) * rec.itemsize], recs[s:e].view(np.uint8))
+                        yield s, e, stage[: e - s]
+                    else:
+                        yield s, e, recs[s:e]
+
+            try:
+                return _cast_loop(n, rec, chunks(np.ndarray((n,), rec, buffer=mm, offset=offset)))
+            finally:
+                mm.close()
+
+        return run
+
+    def preadv():
+        fd = os.open(path, os.O_RDONLY)
+        try:
+            stage = np.empty(step, dtype=rec)
+            mv = memoryview(stage.view(np.uint8))
+
+            def chunks():
+                for s in range(0, n, step):
+                    e = min(s + step, n)
+                    size = (e - s) * rec.itemsize
+                    if os.preadv(fd, [mv[:size]], offset + s * rec.itemsize) != size:
+                        raise OSError("short read")
+                    yield s, e, stage[: e - s]
+
+            return _cast_loop(n, rec, chunks())
+        finally:
+            os.close(fd)
+
+    return {
+        "idea mmap": from_map(),
+        "idea preadv": preadv,
+        "idea populate": from_map(MADV_POPULATE_READ),
+        "idea willneed": from_map(mmap.MADV_WILLNEED, mmap.MADV_SEQUENTIAL),
+    }
+
+
+def bench_file(
+    path: Path, n: int, offset: int, dtype: str, with_o3d: bool, ideas: bool = False
+) -> dict:
     rec = np.dtype([(c, "<" + dtype) for c in ("x", "y", "z", "nx", "ny", "nz")])
     flat = np.dtype("<" + dtype)
 
@@ -141,6 +241,8 @@ def bench_file(path: Path, n: int, offset: int, dtype: str, with_o3d: bool) -> d
             return np.asarray(pc.points), np.asarray(pc.normals)
 
         methods["open3d"] = o3d_read
+    if ideas and n == 1_000_000:
+        methods.update(idea_methods(path, n, offset, rec))
     for fn in methods.values():  # warm the page cache and the allocator
         timed(fn)
     wall: dict[str, list[float]] = {k: [] for k in methods}
@@ -172,6 +274,7 @@ def bench_file(path: Path, n: int, offset: int, dtype: str, with_o3d: bool) -> d
 
 
 def main() -> None:
+    ideas = "--ideas" in sys.argv[1:]
     try:
         import open3d  # noqa: F401
 
@@ -183,7 +286,7 @@ def main() -> None:
         for n, dtype in ((1_000_000, "f4"), (5_000_000, "f4"), (1_000_000, "f8")):
             path = Path(tmp) / f"bench_{n}_{dtype}.ply"
             offset = write_ply(path, n, dtype)
-            results.append(bench_file(path, n, offset, dtype, with_o3d))
+            results.append(bench_file(path, n, offset, dtype, with_o3d, ideas))
             path.unlink()
     print(
         f"{'points':>9} {'type':>4} {'method':>18} {'median ms':>10} {'vs fromfile':>12}"

@@ -58,8 +58,8 @@ CONVERT_THREADS = min(2, len(os.sched_getaffinity(0))) if hasattr(os, "sched_get
 THREAD_MIN_RECORDS = 1 << 18
 #: Threads take the chunks in blocks of this many records, the next free block
 #: first: a thread that is descheduled (the machine is shared) leaves its blocks to
-#: the other instead of making the caller wait, and the threads' outputs lie apart
-#: (no two threads fault in the same 2 MiB page of an output).
+#: the other instead of making the caller wait for a fixed share, and the threads
+#: write (and page-fault) far-apart parts of the outputs, not alternate chunks.
 BLOCK_RECORDS = 1 << 16
 
 #: Source bytes per chunk: records wider than 24 bytes get proportionally fewer per
