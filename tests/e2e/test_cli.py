@@ -250,7 +250,9 @@ def test_run_writes_the_same_artifacts_as_a_job(sample: str, svc: EmbeddedServic
                                                 ) -> None:
     if sample == "bunny":
         data = request.getfixturevalue("shared_data") / "stanford_bunny_scans" / "data"
-        scans, unit = sorted(data.glob("*.ply")), "m"
+        # three neighbouring real scans (45 deg apart; all ten take 67 s here, and the
+        # registration of all ten is measured in test_registration_bunny)
+        scans, unit = [data / f"bun{a:03d}.ply" for a in (0, 45, 315)], "m"
         # Poisson at depth 8 (default up to 10: 1.4 M triangles, 80 s): same stages and files
         params = {"object": {"kind": "generic"}, "meshing": {"depth_max": 8}}
     else:
