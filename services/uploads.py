@@ -300,12 +300,10 @@ def _info_dict(info: Any) -> dict[str, Any]:
     return {k: v for k, v in d.items() if isinstance(v, (int, float, str, bool, type(None)))}
 
 
-def hash_file(path: Path, chunk: int = 4 << 20) -> str:
-    h = hashlib.sha256()
+def hash_file(path: Path) -> str:
+    """The sha256 of a file (hex), read in blocks (hashlib.file_digest)."""
     with open(path, "rb") as f:
-        while b := f.read(chunk):
-            h.update(b)
-    return h.hexdigest()
+        return hashlib.file_digest(f, "sha256").hexdigest()
 
 
 def complete_upload(s: Session, settings: Settings, storage: Storage, up: Upload) -> Upload:

@@ -16,12 +16,10 @@ BytesProgress = Callable[[int, int], None]
 """``(bytes_done, bytes_total)`` of an upload or download."""
 
 
-def file_sha256(path: Path, chunk: int = 1 << 20) -> str:
-    h = hashlib.sha256()
+def file_sha256(path: Path) -> str:
+    """The sha256 of a file (hex), read in blocks (hashlib.file_digest)."""
     with open(path, "rb") as f:
-        while block := f.read(chunk):
-            h.update(block)
-    return h.hexdigest()
+        return hashlib.file_digest(f, "sha256").hexdigest()
 
 
 def stream_to_part(http: httpx.Client, art: ArtifactInfo, part: Path, have: int,
