@@ -19,7 +19,8 @@ and cast straight into the outputs:
   structured copy between equal field types takes a slow path (4-5x slower than its
   own float32 cast), and its strided 8-byte copies are 3x slower on unaligned fields
   (a header of any length leaves the records unaligned), so such chunks are first
-  copied (one ``memcpy``) into an aligned per-thread buffer;
+  copied (one ``memcpy``) into an aligned per-thread buffer unless the file has the
+  fields aligned already;
 - the unit scale (metres -> mm, ...) is applied in place to the chunk just written,
   while it is in cache (a ``multiply`` straight from the strided source is 1.2x slower);
 - the finiteness test is the sum of the chunk (a sum is finite only if every term
@@ -167,13 +168,19 @@ def convert_vertices(
 
     # Native float64 trios are plain copies: numpy's structured copy between equal
     # field types is 4-5x slower than its cast, and its strided 8-byte copies want
-    # aligned fields, so those chunks are first copied (memcpy) to an aligned buffer.
-    staged = any(t[-1] == "copy" for t in trios)
+    # aligned fields, so those chunks are first copied (memcpy) to an aligned buffer
+    # when that aligns them and the file does not.
+    copied = [c for t in trios if t[-1] == "copy" for c in t[1]]
+    staged = (
+        any(not recs[c].flags.aligned for c in copied)
+        and rec.itemsize % 8 == 0
+        and all(rec.fields[c][1] % 8 == 0 for c in copied)
+    )
     step = _chunk_records(rec.itemsize)
 
     def run(starts) -> float:
         total = 0.0
-        stage = np.empty(step if staged else 0, dtype=rec)  # 8-byte aligned
+        stage = np.empty(step if staged else 0, dtype=rec)  # 16-byte aligned (malloc)
         stage_u8 = stage.view(np.uint8)
         with np.errstate(over="ignore", invalid="ignore"):  # thread-local: set per worker
             for s in starts:

@@ -368,14 +368,14 @@ def test_threaded_read_after_fork(tmp_path, monkeypatch):
 
 def _double_records(n: int, order: str, pad: int, seed: int = 5) -> np.ndarray:
     """Double x/y/z out of order between other properties, double normals: the copy path
-    (native order) or the cast path (big-endian); ``pad`` uchar properties in front
-    shift the doubles off 8-byte alignment."""
+    (native order) or the cast path (big-endian). ``pad`` uchar properties in front
+    leave the doubles unalignable (record size not a multiple of 8)."""
     rng = np.random.default_rng(seed)
     fields = [(f"p{k}", "u1") for k in range(pad)]
     fields += [
         ("y", order + "f8"),
         ("nz", order + "f8"),
-        ("q", order + "f4"),
+        ("q", order + "f8"),
         ("x", order + "f8"),
         ("nx", order + "f8"),
         ("ny", order + "f8"),
@@ -392,14 +392,29 @@ def _double_records(n: int, order: str, pad: int, seed: int = 5) -> np.ndarray:
     return rec
 
 
+def _ply_at(rec: np.ndarray, order: str, misalign: int) -> bytes:
+    """``_ply_of`` with a comment that puts the vertex block ``misalign`` bytes past a
+    multiple of 8 (the file is mapped page-aligned)."""
+    data = _ply_of(rec, order)
+    head_len = len(data) - rec.nbytes
+    fill = (misalign - head_len - len("comment \n")) % 8 + 8
+    return data[:4] + b"comment " + b"a" * fill + b"\n" + data[4:]
+
+
 @pytest.mark.parametrize("order", ["<", ">"])
-@pytest.mark.parametrize("pad", [0, 3])
-def test_double_records_bit_for_bit(tmp_path, conversion, order, pad):
+@pytest.mark.parametrize(
+    "pad,misalign",
+    [(0, 0), (0, 5), (3, 0), (3, 6)],
+    ids=["aligned", "staged", "unalignable", "unalignable2"],
+)
+def test_double_records_bit_for_bit(tmp_path, conversion, order, pad, misalign):
     """Double coordinates come out bit for bit (signed zero, subnormal, extremes), in
     the header's x/y/z order, aligned in the file or not, over many chunks and threads."""
     n = 1001
     rec = _double_records(n, order, pad)
-    (v,) = read_scan(write(tmp_path / "d.ply", _ply_of(rec, order)))
+    data = _ply_at(rec, order, misalign)
+    assert (len(data) - rec.nbytes) % 8 == misalign
+    (v,) = read_scan(write(tmp_path / "d.ply", data))
     for got, names in ((v.points, "xyz"), (v.normals, ("nx", "ny", "nz"))):
         want = np.stack([rec[c].astype(np.float64) for c in names], axis=1)
         assert got.tobytes() == want.tobytes()
@@ -414,12 +429,12 @@ def test_double_records_scaled_and_nonfinite(tmp_path, conversion):
     """The copy path applies the unit scale to the points only and keeps the finite
     check: NaN / inf rows anywhere are dropped, a non-finite normal is an error."""
     n = 1001
-    rec = _double_records(n, "<", 1)
+    rec = _double_records(n, "<", 0)
     rec["x"][:3] = 1.0
     bad = [0, 36, 37, 999, 1000]  # first row, both sides of a 37-chunk boundary, last rows
     rec["x"][bad[0]], rec["y"][bad[1]], rec["z"][bad[2]] = np.nan, np.inf, -np.inf
     rec["x"][bad[3]], rec["z"][bad[4]] = -np.inf, np.nan
-    (v,) = read_scan(write(tmp_path / "dn.ply", _ply_of(rec, "<")), unit="m")
+    (v,) = read_scan(write(tmp_path / "dn.ply", _ply_at(rec, "<", 3)), unit="m")
     keep = np.setdiff1d(np.arange(n), bad)
     assert v.meta["n_dropped_nonfinite"] == len(bad) and len(v) == n - len(bad)
     want = np.stack([rec[c][keep] for c in "xyz"], axis=1) * 1000.0
@@ -427,7 +442,7 @@ def test_double_records_scaled_and_nonfinite(tmp_path, conversion):
     np.testing.assert_array_equal(v.normals[:, 0], rec["nx"][keep])
     rec["ny"][500] = np.inf
     with pytest.raises(ScanReadError, match="non-finite normals"):
-        read_scan(write(tmp_path / "dnn.ply", _ply_of(rec, "<")))
+        read_scan(write(tmp_path / "dnn.ply", _ply_at(rec, "<", 3)))
 
 
 @pytest.mark.parametrize("n", [37 * 27, 37 * 27 + 1, 36, 1])
