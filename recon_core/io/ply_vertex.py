@@ -33,9 +33,10 @@ every later stage. ``CONVERT_THREADS`` workers take blocks of chunks, the next f
 block first (numpy releases the GIL in these casts); they shorten the conversion only
 when a core is free. Reading the block with ``os.preadv`` into an L2-sized buffer
 instead of through the map, and ``madvise`` (``WILLNEED``, ``POPULATE_READ``) on the
-map, were measured and gave nothing: the map's page faults cost ~0.4 ms per 24 MB
-(the kernel maps 16 pages a fault), a ``pread`` copies the same bytes in the kernel
-instead. ``bench/bench_io.py`` measures all this against ``numpy.fromfile``.
+map, were measured and gave nothing: the map does not fault per 4 KiB page (22 faults
+and 0.4 ms for 24 MB: the kernel maps the page cache's large folios at once), and a
+``pread`` copies the same bytes in the kernel instead. ``bench/bench_io.py`` measures
+all this against ``numpy.fromfile`` (``--ideas`` for the read variants).
 """
 
 from __future__ import annotations
