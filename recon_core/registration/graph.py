@@ -175,10 +175,11 @@ def select_edges(
             with i < j, already filtered by the caller's minimum overlap.
         probes: per view (P, 3) points in its own frame used to measure disagreement.
         tol_mm: a loop closure is consistent when it moves the probes less than this.
+        rounds: rounds of the cycle vote (step 3); 0: the greedy forest as it is.
     """
     cands = sorted(candidates, key=lambda c: -c[0])
     banned = set() if banned is None else set(banned)
-    for _ in range(rounds):
+    for _ in range(max(rounds, 1)):
         comp, pose, edges, rejected, adj, tree_ids, loops, ends = _greedy(
             n_views, cands, probes, tol_mm, banned
         )
@@ -189,7 +190,7 @@ def select_edges(
             for e in _tree_path(tree_adj, i, j):
                 (good if ok else bad)[e] += 1
         worst = [e for e in tree_ids if bad[e] >= 2 and bad[e] > good[e]]
-        if not worst:
+        if not worst or rounds == 0:
             break
         e = max(worst, key=lambda k: bad[k] - good[k])
         banned.add((edges[e].i, edges[e].j, edges[e].hypothesis))
@@ -255,6 +256,15 @@ def search_configurations(
     best = select_edges(n_views, candidates, probes, tol_mm)
     best_s = float(support(best))
     seen: list[tuple[float, GraphSelection]] = [(best_s, best)]
+    # the forest before the cycle vote: the vote counts loops, not their quality, and
+    # two loose hypotheses that agree on a wrong placement can ban the one right link
+    # (the sparse propeller: a RANSAC match of quality 0.40 whose loop closes, banned by
+    # two principal-axes / FGR hypotheses of quality 0.10); support decides between them
+    plain = select_edges(n_views, candidates, probes, tol_mm, rounds=0)
+    plain_s = float(support(plain))
+    seen.append((plain_s, plain))
+    if plain_s > best_s * 1.02 + 1e-9:
+        best, best_s = plain, plain_s
     banned: set[tuple[int, int, int]] = set(best.banned)
     subsets: list[set[int]] = []
     if n_views <= exhaustive_up_to:
