@@ -67,6 +67,10 @@ class View:
         def take(a: np.ndarray | None) -> np.ndarray | None:
             return None if a is None else a[mask_or_index]
 
+        meta = self.meta
+        scalars = meta.get("scalars") if isinstance(meta, dict) else None
+        if isinstance(scalars, dict):  # the file's extra per-point properties
+            meta = {**meta, "scalars": {k: np.asarray(v)[mask_or_index] for k, v in scalars.items()}}
         return replace(
             self,
             points=self.points[mask_or_index],
@@ -74,6 +78,7 @@ class View:
             intensity=take(self.intensity),
             row=take(self.row),
             col=take(self.col),
+            meta=meta,
         )
 
 

@@ -111,13 +111,21 @@ def _chunk_records(itemsize: int) -> int:
     return max(1, min(CHUNK_RECORDS, CHUNK_BYTES // max(itemsize, 1)))
 
 
+def _field(rec: np.dtype, name: str) -> tuple[np.dtype, int]:
+    """(dtype, byte offset) of one property of the record dtype."""
+    fields = rec.fields
+    if fields is None:
+        raise TypeError(f"{rec} is not a record dtype")
+    return fields[name][0], int(fields[name][1])
+
+
 def _fields(rec: np.dtype, names) -> np.dtype:
     """A view dtype of ``rec`` that keeps only ``names`` (offsets and record size kept)."""
     return np.dtype(
         {
             "names": list(names),
-            "formats": [rec.fields[n][0] for n in names],
-            "offsets": [rec.fields[n][1] for n in names],
+            "formats": [_field(rec, n)[0] for n in names],
+            "offsets": [_field(rec, n)[1] for n in names],
             "itemsize": rec.itemsize,
         }
     )
@@ -144,7 +152,7 @@ def convert_vertices(
     def trio(key, names3, scale):
         dst = np.empty((n, 3))
         f8 = np.dtype([(c, np.float64) for c in names3])
-        kind = "copy" if all(rec.fields[c][0] == np.float64 for c in names3) else "cast"
+        kind = "copy" if all(_field(rec, c)[0] == np.float64 for c in names3) else "cast"
         trios.append((_fields(rec, names3), names3, dst, dst.view(f8).reshape(n), scale, kind))
         out[key] = dst
 
@@ -162,9 +170,9 @@ def convert_vertices(
         if key in roles:
             out[key] = column(roles[key], np.int32)
     for e in roles["extra"]:
-        out["extra"][e] = column(e, rec.fields[e][0].newbyteorder("="))
+        out["extra"][e] = column(e, _field(rec, e)[0].newbyteorder("="))
 
-    kinds = {rec.fields[c][0].kind for k in ("points", "normals") for c in roles.get(k, ())}
+    kinds = {_field(rec, c)[0].kind for k in ("points", "normals") for c in roles.get(k, ())}
     check = "f" in kinds  # integers (even scaled) are always finite
 
     # Native float64 trios are plain copies: numpy's structured copy between equal
@@ -175,7 +183,7 @@ def convert_vertices(
     staged = (
         any(not recs[c].flags.aligned for c in copied)
         and rec.itemsize % 8 == 0
-        and all(rec.fields[c][1] % 8 == 0 for c in copied)
+        and all(_field(rec, c)[1] % 8 == 0 for c in copied)
     )
     step = _chunk_records(rec.itemsize)
 

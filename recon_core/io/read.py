@@ -118,9 +118,6 @@ def cap_points(view: View, max_points: int, oversize: str = "error") -> View:
     stride = -(-n // max_points)
     sub = view.subset(np.arange(0, n, stride))
     meta = dict(sub.meta, subsample_stride=stride, n_points_file=n)
-    scalars = meta.get("scalars")
-    if scalars:
-        meta["scalars"] = {k: v[::stride] for k, v in scalars.items()}
     return View(
         name=sub.name,
         points=sub.points,
