@@ -13,7 +13,13 @@ distance of Chen & Medioni (1992), r = n . (p - q). Its exact first-order Jacobi
 leaves it unchanged). Each pair contributes the 6x6 block A = sum w a a^T and the
 6-vector b = sum w a r, assembled like a graph Laplacian; a few Gauss-Newton steps
 with Tukey (or Huber) weights, scale from the residuals' MAD (Zhang 1994, M-estimators
-with a robust scale), and a correspondence distance that shrinks to the noise level.
+with a robust scale) floored at the data's own roughness (:func:`roughness`), and a
+correspondence distance that shrinks to the noise level. The floor matters on clean
+data: there the MAD collapses to the voxel quantisation (0.01 mm on the simulated
+noise-free hull, roughness 0.07 mm), Tukey's weights then reject every correspondence
+that still sees a misalignment along a nearly free motion, and the refinement walked
+a hull's port-starboard slide from 15 to 39 mm instead of back to the truth (0.2 mm
+with the floor).
 This is the linearised multi-view ICP of Pulli (1999, "Multiview registration for large
 data sets") and Benjemaa & Schmitt (1997), solved densely (n is small).
 
@@ -63,6 +69,23 @@ def _weights(r: np.ndarray, scale: float, kernel: str) -> np.ndarray:
     if kernel == "none":
         return np.ones_like(r)
     raise ParameterError(f"unknown robust kernel {kernel!r}")
+
+
+def roughness(points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = None,
+              k: int = 12, m: int = 2000) -> float:
+    """Robust RMS distance (mm) of about ``m`` of the points (strided) from the plane
+    through their k nearest neighbours' centroid along their normal, as
+    :attr:`.features.PreparedView.noise_mm`: the scale below which a point-to-plane
+    residual says nothing about the poses (noise, voxel quantisation, curvature at the
+    point spacing)."""
+    if points.shape[0] < k + 2:
+        return 0.0
+    tree = tree if tree is not None else cKDTree(points)
+    step = max(1, points.shape[0] // m)
+    probe, nrm = points[::step], normals[::step]
+    _, idx = tree.query(probe, k=k + 1)
+    c = points[idx[:, 1:]].mean(axis=1)
+    return float(1.4826 * np.median(np.abs(np.sum((probe - c) * nrm, axis=1))))
 
 
 @dataclass(frozen=True)
@@ -138,6 +161,7 @@ def joint_refine(
     damping: float = 1e-9,
     objective: str = "symmetric",
     accelerate: bool = True,
+    noise_mm: float | None = None,
 ) -> JointResult:
     """Refine all poses jointly (module docstring); returns the new ``T_world_view``.
 
@@ -162,6 +186,9 @@ def joint_refine(
             views matches only normals that agree in sign (:func:`.verify.normals_agree`:
             the back of one surface never pairs with the front of the other, e.g. the
             two sides of a hull's sharp bow), other pairs up to sign.
+        noise_mm: floor of the robust scale, the data's own roughness (distance of a
+            point from its neighbours' plane); default :func:`roughness` of ``points``
+            (the median over the views).
     """
     n = len(points)
     if not 0 <= ref < n:
@@ -172,6 +199,9 @@ def joint_refine(
     # the tangential reach of a target point: its spacing (median neighbour distance)
     tan = [float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
            for tr, p in zip(trees, points, strict=True)]
+    floor = (float(np.median([roughness(p, nr, tr)
+                              for p, nr, tr in zip(points, normals, trees, strict=True)]))
+             if noise_mm is None else float(noise_mm))
     bnd = boundary if boundary is not None else [np.zeros(p.shape[0], bool) for p in points]
     subs, sub_n = [], []
     for k in range(n):
@@ -239,7 +269,7 @@ def joint_refine(
         if it == 1 and matches:  # the first scale from the data too (Zhang 1994)
             r0 = np.concatenate([m[2] for m in matches])
             scale = max(1.4826 * float(np.median(np.abs(r0 - np.median(r0)))),
-                        1e-3 * min_dist_mm)
+                        1e-3 * min_dist_mm, floor)
         for s, t, r, n_w, p_w, n_s, q_w in matches:
             si, ti = slice(6 * s, 6 * s + 6), slice(6 * t, 6 * t + 6)
             if objective == "symmetric":
@@ -311,7 +341,7 @@ def joint_refine(
             T[k] = C @ exp_se3(x) @ Ci @ T[k]
             step = max(step, float(np.linalg.norm(x[:3]) * radius + np.linalg.norm(x[3:])))
         mad = float(np.median(np.abs(r_all - np.median(r_all))))
-        scale = max(1.4826 * mad, 1e-3 * min_dist_mm)
+        scale = max(1.4826 * mad, 1e-3 * min_dist_mm, floor)
         max_d = max(min_dist_mm, min(max_d, 3.0 * 4.685 * scale))
         report_progress(progress, it / iterations, f"joint refinement step {it}, {step:.2e} mm")
         if step < 1e-2 * scale:  # the views move by a hundredth of the noise
