@@ -19,6 +19,14 @@ techniques", CAGD 19) and NURBS Book §9.4.2:
    the truth (1e-5: 1.7 mm, as the weakly held fringe cells pass their noise on).
    AᵀA and AᵀZ are assembled directly from the 16
    non-zeros per row (:func:`~.design.assemble_normal_equations`);
+   With a *prior* (``fit_surface(base_prior=True)``: the base cylinder itself) the
+   energy is that of the departure from it, ``λ (P − P₀)ᵀ E (P − P₀)``, ``P₀`` the
+   prior's control net in the current knots (least squares on a grid of its samples):
+   where the data leave a region unseen (the far side of a hub that no station saw),
+   the surface follows the base there instead of the plate's minimum (which, across
+   an unseen arc of a cylinder, is its chord: on the sparse demo propeller a hub sagged
+   by up to 11 mm there). The initial breakpoints are then uniform in the base's
+   parameters, not eq. 9.69 on the data (which leaves one span across such a gap);
 4. parameter correction: vectorised Gauss-Newton projection of every point onto the
    current surface (:func:`~.project.project_to_surface`), then solve again
    (``param_correction`` rounds; Hoschek 1988, Weiss et al. §4);
@@ -43,7 +51,10 @@ both directions; ``max_ctrl_u/v`` cap each.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
+import scipy.sparse as sp
 
 from ..bspline import SurfaceArrays, surface_to_geomdl
 from ..errors import FittingError, ParameterError
@@ -57,22 +68,51 @@ from .knots import (
     span_split_points,
     split_spans,
 )
-from .parametrize import CylinderBase, PlaneBase, check_points, fit_plane, parametrize_on_base
+from .parametrize import (
+    CylinderBase,
+    PlaneBase,
+    check_points,
+    cylinder_coordinates,
+    fit_plane,
+    parametrize_on_base,
+)
 from .project import project_to_surface
 from .results import SurfaceFit
+
+
+#: a function (u, v) (N,) each in [0, 1] → (N, 3) points: the surface a fit falls back to
+Prior = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
+def prior_net(prior: Prior, lay_u: KnotLayout, lay_v: KnotLayout) -> np.ndarray:
+    """The control net (n_u, n_v, d) of ``prior`` in the layout: least squares on a grid
+    of its samples, degree + 2 per knot span each way (step 3)."""
+    def grid(lay: KnotLayout) -> np.ndarray:
+        b = lay.breaks
+        f = (np.arange(lay.degree + 2) + 0.5) / (lay.degree + 2)
+        return (b[:-1, None] + f[None, :] * np.diff(b)[:, None]).ravel()
+
+    gu, gv = np.meshgrid(grid(lay_u), grid(lay_v), indexing="ij")
+    gu, gv = gu.ravel(), gv.ravel()
+    n_wrap = lay_u.n_ctrl if lay_u.closed else None
+    ne = assemble_normal_equations(lay_u.degree, lay_v.degree, lay_u.work_knots,
+                                   lay_v.work_knots, gu, gv, prior(gu, gv), n_wrap)
+    return solve_spd(ne.matrix, ne.rhs).reshape(lay_u.n_ctrl, lay_v.n_ctrl, -1)
 
 
 def lsq_surface(
     points: np.ndarray, u: np.ndarray, v: np.ndarray, lay_u: KnotLayout, lay_v: KnotLayout,
     smoothing: float = 0.0, lengths_mm: tuple[float, float] = (1.0, 1.0),
+    prior: Prior | None = None,
 ) -> tuple[np.ndarray, float]:
     """One least-squares solve: control net (n_u, n_v, d) (periodic ``u``: the ``m``
-    distinct rows) and the absolute smoothing weight λ used."""
+    distinct rows) and the absolute smoothing weight λ used; with a ``prior`` the
+    energy is that of the departure from it (module doc, step 3)."""
     n_wrap = lay_u.n_ctrl if lay_u.closed else None
     ne = assemble_normal_equations(
         lay_u.degree, lay_v.degree, lay_u.work_knots, lay_v.work_knots, u, v, points, n_wrap
     )
-    M = ne.matrix
+    M, rhs = ne.matrix, ne.rhs
     lam = 0.0
     if smoothing > 0.0:
         E = thin_plate_matrix(
@@ -80,7 +120,13 @@ def lsq_surface(
         )
         lam = relative_weight(M, E, smoothing)
         M = M + lam * E
-    ctrl = solve_spd(M, ne.rhs)
+        if prior is not None:  # the plate on P − P₀, and P − P₀ itself (module doc)
+            P0 = prior_net(prior, lay_u, lay_v)
+            P0 = P0.reshape(P0.shape[0] * P0.shape[1], -1)
+            mu = smoothing * float(ne.matrix.diagonal().mean())
+            M = M + mu * sp.identity(M.shape[0], format="csr")
+            rhs = rhs + lam * (E @ P0) + mu * P0
+    ctrl = solve_spd(M, rhs)
     return ctrl.reshape(lay_u.n_ctrl, lay_v.n_ctrl, -1), lam
 
 
@@ -100,7 +146,14 @@ def clamped_surface(ctrl: np.ndarray, lay_u: KnotLayout, lay_v: KnotLayout) -> S
     return SurfaceArrays(lay_u.degree, lay_v.degree, ku, lay_v.knots.copy(), cu.reshape(-1, nv, d))
 
 
-def _initial_layout(params: np.ndarray, degree: int, n_ctrl: int, closed: bool) -> KnotLayout:
+def _initial_layout(params: np.ndarray, degree: int, n_ctrl: int, closed: bool,
+                    uniform: bool = False) -> KnotLayout:
+    if uniform:  # breakpoints evenly over [0, 1] (a fit with a prior, module doc step 3)
+        if closed:
+            return KnotLayout(degree, True, np.linspace(0.0, 1.0, n_ctrl + 1))
+        inner = np.linspace(0.0, 1.0, n_ctrl - degree + 1)[1:-1]
+        return KnotLayout(degree, False, np.concatenate(
+            [np.zeros(degree + 1), inner, np.ones(degree + 1)]))
     s = np.sort(params)
     if closed:
         return KnotLayout(degree, True, periodic_breaks(s, n_ctrl))
@@ -152,13 +205,15 @@ def fit_surface_uv(
     n_ctrl_v: int = 8, max_ctrl_u: int = 60, max_ctrl_v: int = 60, tol_mm: float = 0.5,
     tol_measure: str = "rms", smoothing: float = 1e-3, param_correction: int = 1, gn_steps: int = 2,
     max_iterations: int = 10, min_cell_points: int = 20, significance: float = 3.0,
-    progress: ProgressFn | None = None,
+    prior: Prior | None = None, progress: ProgressFn | None = None,
 ) -> SurfaceFit:
     """:func:`fit_surface` from given parameters ``u, v`` (N,) in [0, 1] (steps 2-5).
 
     ``lengths_mm`` (the patch's extents along u and v, for the smoothing energy)
     default to a linear-regression estimate, which is meaningless for a closed
-    direction: pass them for periodic fits.
+    direction: pass them for periodic fits. ``prior``: the surface, as a function of
+    (u, v), that the smoothing pulls towards instead of a plate (module doc, step 3;
+    needs ``smoothing > 0``).
     """
     pts = check_points(points, (3,), 1)
     u = np.asarray(u, dtype=float).copy()
@@ -180,15 +235,15 @@ def fit_surface_uv(
     if N < (degree_u + 1) * (degree_v + 1):
         raise FittingError(f"{N} points are too few for a degree {degree_u}x{degree_v} patch")
     lengths = lengths_mm if lengths_mm is not None else _estimate_lengths(pts, u, v)
-    lay_u = _initial_layout(u, degree_u, n_ctrl_u, periodic_u)
-    lay_v = _initial_layout(v, degree_v, n_ctrl_v, False)
+    lay_u = _initial_layout(u, degree_u, n_ctrl_u, periodic_u, uniform=prior is not None)
+    lay_v = _initial_layout(v, degree_v, n_ctrl_v, False, uniform=prior is not None)
 
     history: list[tuple[int, int, float, float]] = []
     converged = False
     lam = 0.0
     for it in range(1, max_iterations + 1):
         for _ in range(param_correction + 1):
-            ctrl, lam = lsq_surface(pts, u, v, lay_u, lay_v, smoothing, lengths)
+            ctrl, lam = lsq_surface(pts, u, v, lay_u, lay_v, smoothing, lengths, prior)
             u, v, d = project_to_surface(work_surface(ctrl, lay_u, lay_v), pts, u, v, gn_steps, periodic_u)
         rms, mx = float(np.sqrt(np.mean(d * d))), float(d.max())
         history.append((lay_u.n_ctrl, lay_v.n_ctrl, rms, mx))
@@ -226,7 +281,7 @@ def fit_surface(
     n_ctrl_v: int = 8, max_ctrl_u: int = 60, max_ctrl_v: int = 60, tol_mm: float = 0.5,
     tol_measure: str = "rms", smoothing: float = 1e-3, param_correction: int = 1, gn_steps: int = 2,
     max_iterations: int = 10, min_cell_points: int = 20, significance: float = 3.0,
-    progress: ProgressFn | None = None,
+    base_prior: bool = False, progress: ProgressFn | None = None,
 ) -> SurfaceFit:
     """Fit scattered points (N, 3) mm with a B-spline surface refined to ``tol_mm`` (module doc).
 
@@ -241,6 +296,8 @@ def fit_surface(
         tol_mm, tol_measure, min_cell_points, significance: the refinement criterion per
             knot cell (module docstring); ``converged`` = no cell over it.
         smoothing: thin-plate weight relative to the data term (dimensionless, ≥ 0).
+        base_prior: a :class:`CylinderBase` is also the prior: the smoothing acts on the
+            departure from it, so unseen regions follow the cylinder (module doc, step 3).
         param_correction: (project, solve) rounds per iteration; ``gn_steps``:
             Gauss-Newton steps per projection.
         progress: called once per iteration; may cancel.
@@ -252,10 +309,37 @@ def fit_surface(
     if base is None:
         base = fit_plane(pts)
     bp = parametrize_on_base(pts, base, periodic_u=periodic_u)
+    prior = None
+    if base_prior:
+        if not isinstance(base, CylinderBase):
+            raise ParameterError("base_prior needs a CylinderBase")
+        prior = cylinder_prior(base, pts, bp)
     return fit_surface_uv(
         pts, bp.u, bp.v, lengths_mm=bp.lengths_mm, periodic_u=bp.periodic_u, degree_u=degree_u,
         degree_v=degree_v, n_ctrl_u=n_ctrl_u, n_ctrl_v=n_ctrl_v, max_ctrl_u=max_ctrl_u,
         max_ctrl_v=max_ctrl_v, tol_mm=tol_mm, tol_measure=tol_measure, smoothing=smoothing,
         param_correction=param_correction, gn_steps=gn_steps, max_iterations=max_iterations,
-        min_cell_points=min_cell_points, significance=significance, progress=progress,
+        min_cell_points=min_cell_points, significance=significance, prior=prior,
+        progress=progress,
     )
+
+
+def cylinder_prior(base: CylinderBase, points: np.ndarray, bp) -> Prior:
+    """The base cylinder as a function of the parameters ``bp`` gave ``points``: the angle
+    and the axial position are affine in ``u`` and ``v`` (:func:`parametrize_on_base`),
+    so one point fixes the offsets."""
+    theta, s, _ = cylinder_coordinates(base, points[:1])
+    span_u = 2.0 * np.pi if bp.periodic_u else bp.lengths_mm[0] / base.radius
+    th0 = float(theta[0] - bp.u[0] * span_u) if not bp.periodic_u else 0.0
+    s0 = float(s[0] - bp.v[0] * bp.lengths_mm[1])
+    a = np.asarray(base.axis_dir, float)
+    e1 = np.asarray(base.ref_dir, float)
+    e2 = np.cross(a, e1)
+    o = np.asarray(base.axis_point, float)
+
+    def at(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        th = th0 + u * span_u
+        return (o + np.outer(s0 + v * bp.lengths_mm[1], a)
+                + base.radius * (np.outer(np.cos(th), e1) + np.outer(np.sin(th), e2)))
+
+    return at

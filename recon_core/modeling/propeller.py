@@ -24,10 +24,20 @@ from .result import ModelResult, Patch
 #: sections skinned per blade, from just above the hub to ``SKIN_TIP`` of R
 SKIN_SECTIONS = 16
 SKIN_TIP = 0.97
+#: the hub's smoothing, on its departure from the base cylinder (the fitting module's
+#: prior): stiff, since that departure is small and smooth on any hub; at the job's
+#: 1e-3 the few points of a sparsely seen sector passed their noise on and the unseen
+#: far side of the sparse demo hub stood up to 1 mm off, at 0.1 0.1 mm (data RMS 0.142
+#: against 0.144 mm)
+HUB_SMOOTHING = 0.1
 
 
 def _hub_patch(points: np.ndarray, seg, fit: FitParams) -> Patch | None:
-    """Least-squares hub surface: r(θ, x) over the cylindrical part of the hub."""
+    """Least-squares hub surface: r(θ, x) over the cylindrical part of the hub.
+
+    The base cylinder is also the fit's prior (:func:`recon_core.fitting.fit_surface`,
+    ``base_prior``): a sector no station saw (the far side of a hub behind its blades)
+    follows the cylinder, not the thin plate's chord across it."""
     T = seg.T_world_prop
     idx = np.asarray(seg.hub_indices)
     if idx.size < 200:
@@ -44,7 +54,8 @@ def _hub_patch(points: np.ndarray, seg, fit: FitParams) -> Patch | None:
     base = CylinderBase(axis_point=T[:3, 3], axis_dir=T[:3, 0], radius=seg.hub_radius_mm,
                         ref_dir=T[:3, 1])
     f = lsq_fit(points[idx[keep]], fit, base, periodic_u=True,
-                n_ctrl_u=max(fit.surface.n_ctrl_u_init, 12))
+                n_ctrl_u=max(fit.surface.n_ctrl_u_init, 12), base_prior=True,
+                smoothing=max(fit.surface.smoothing, HUB_SMOOTHING))
     return Patch("hub", f.arrays, "lsq", f.rms_mm, f.max_mm, int(keep.sum()), f.converged,
                  idx[keep])
 
