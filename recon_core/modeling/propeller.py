@@ -109,17 +109,61 @@ def orient_blade_loops(loops: np.ndarray, T_world_prop: np.ndarray) -> np.ndarra
     return out
 
 
+def _rotate_about_axis(loop: np.ndarray, T_world_prop: np.ndarray, angle: float) -> np.ndarray:
+    """World points (K, 3) turned by ``angle`` about the frame's x axis (the shaft)."""
+    c, s = np.cos(angle), np.sin(angle)
+    Rx = np.array([[1.0, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+    return transform_points(T_world_prop @ Rx @ invert_rigid(T_world_prop), loop)
+
+
+def fill_from_other_blades(loops: np.ndarray, T_world_prop: np.ndarray,
+                           min_own: int = 4) -> tuple[np.ndarray, list[list[int]]]:
+    """Loops (Z, M, K, 3), each blade's oriented (:func:`orient_blade_loops`), with a
+    blade's unusable sections (NaN) taken from the blade with the most usable sections
+    that has one at that radius, turned by 2π (k − j) / Z about the shaft.
+
+    At a sparse scan's blade root the mesh often holds one side of a blade only (the
+    face seen at grazing incidence, its few points trimmed off by density) or nothing:
+    the section cannot be analysed, the skin then starts higher up and the root's
+    points are left to the hub (on the sparse demo propeller 1.8 k points, 6 mm off
+    the hub). The blades of a propeller share one design, so the other blades'
+    section at that radius is the best model there is. Only blades with at least
+    ``min_own`` usable sections of their own are filled. Returns the loops and, per
+    blade, the section indices taken from another blade.
+    """
+    out = loops.copy()
+    z = loops.shape[0]
+    ok = ~np.isnan(loops).any(axis=(2, 3))  # (Z, M)
+    donors = np.argsort(-ok.sum(axis=1), kind="stable")
+    taken: list[list[int]] = [[] for _ in range(z)]
+    for k in range(z):
+        if ok[k].sum() < min_own:
+            continue
+        for i in np.flatnonzero(~ok[k]):
+            j = next((int(d) for d in donors if d != k and ok[d, i]), None)
+            if j is None:
+                continue
+            out[k, i] = _rotate_about_axis(loops[j, i], T_world_prop, 2 * np.pi * (k - j) / z)
+            taken[k].append(int(i))
+        if taken[k]:  # the donated loops made alike with the blade's own
+            out[k] = orient_blade_loops(out[k], T_world_prop)
+    return out, taken
+
+
 def _blade_patches(mesh: Mesh, seg, T: np.ndarray, sec: SectionParams, fit: FitParams,
                    warnings: list[str]) -> list[Patch]:
-    """Each blade skinned through its section loops (TE first and last)."""
+    """Each blade skinned through its section loops (TE first and last); sections a
+    blade lacks are taken from the others (:func:`fill_from_other_blades`)."""
     R, z = seg.tip_radius_mm, seg.blade_count
     x0 = min((seg.hub_radius_mm + max(1.0, 0.015 * R)) / R, 0.5)
     radii = np.linspace(x0, SKIN_TIP, SKIN_SECTIONS)
     loops, _ = blade_loops(mesh, T, z, R, radii, sec.loop_points_per_side)
+    loops = np.stack([orient_blade_loops(loops[k], T) for k in range(z)])
+    loops, taken = fill_from_other_blades(loops, T)
     c = fit.curve
     out = []
     for k in range(z):  # per blade
-        blade = orient_blade_loops(loops[k], T)
+        blade = loops[k]
         ok = ~np.isnan(blade).any(axis=(1, 2))
         secs = [blade[i] for i in np.flatnonzero(ok)]
         if len(secs) < 4:
@@ -128,6 +172,10 @@ def _blade_patches(mesh: Mesh, seg, T: np.ndarray, sec: SectionParams, fit: FitP
         # the loops share one layout (cosine chordwise grid, TE-LE-TE): one parameter
         # vector, the mean of their centripetal parameters, fits them all alike
         u_common = np.mean([centripetal_params(q) for q in secs], axis=0)
+        if taken[k]:
+            warnings.append(f"blade {k}: {len(taken[k])} of {ok.size} sections unusable, "
+                            f"taken from the other blades (r/R "
+                            f"{', '.join(f'{radii[i]:.2f}' for i in taken[k])})")
         if ok.sum() < ok.size:
             warnings.append(f"blade {k}: {ok.size - ok.sum()} of {ok.size} sections unusable")
         try:
