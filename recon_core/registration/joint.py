@@ -13,7 +13,7 @@ distance of Chen & Medioni (1992), r = n . (p - q). Its exact first-order Jacobi
 leaves it unchanged). Each pair contributes the 6x6 block A = sum w a a^T and the
 6-vector b = sum w a r, assembled like a graph Laplacian; a few Gauss-Newton steps
 with Tukey (or Huber) weights, scale from the residuals' MAD (Zhang 1994, M-estimators
-with a robust scale) floored at the data's own roughness (:func:`roughness`), and a
+with a robust scale) floored at the data's own roughness (:func:`.quadric.roughness`), and a
 correspondence distance that shrinks to the noise level. The floor matters on clean
 data: there the MAD collapses to the voxel quantisation (0.01 mm on the simulated
 noise-free hull, roughness 0.07 mm), Tukey's weights then reject every correspondence
@@ -26,6 +26,14 @@ data sets") and Benjemaa & Schmitt (1997), solved densely (n is small).
 Both directions of every pair are used (points of i on planes of j and of j on planes
 of i), which cancels the one-sided bias of nearest-plane matching. Target normals are
 those of the fine voxel level (voxel centroids already average the scanner noise).
+
+Where we depart from the plane: by default (``surface="quadric"``) the target of a
+correspondence is the local quadric patch of the nearest target point (:mod:`.quadric`),
+its residual the distance to the patch and its normal the patch's at the foot point.
+Along a nearly free motion the plane's residual is dominated by the tangential offset
+times the normal's error (measured on the simulated hull's keel strips at 0.5 mm noise:
+the Gauss-Newton information along the slide 8 times too large, the joint step pulled
+3-12 mm off the truth; 1.4 mm on the patches).
 """
 
 from __future__ import annotations
@@ -37,6 +45,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import ProgressFn, invert_rigid, report_progress
+from .quadric import fit_patches, roughness, surface_residuals
 from .verify import normals_agree
 
 
@@ -71,23 +80,6 @@ def _weights(r: np.ndarray, scale: float, kernel: str) -> np.ndarray:
     raise ParameterError(f"unknown robust kernel {kernel!r}")
 
 
-def roughness(points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = None,
-              k: int = 12, m: int = 2000) -> float:
-    """Robust RMS distance (mm) of about ``m`` of the points (strided) from the plane
-    through their k nearest neighbours' centroid along their normal, as
-    :attr:`.features.PreparedView.noise_mm`: the scale below which a point-to-plane
-    residual says nothing about the poses (noise, voxel quantisation, curvature at the
-    point spacing)."""
-    if points.shape[0] < k + 2:
-        return 0.0
-    tree = tree if tree is not None else cKDTree(points)
-    step = max(1, points.shape[0] // m)
-    probe, nrm = points[::step], normals[::step]
-    _, idx = tree.query(probe, k=k + 1)
-    c = points[idx[:, 1:]].mean(axis=1)
-    return float(1.4826 * np.median(np.abs(np.sum((probe - c) * nrm, axis=1))))
-
-
 @dataclass(frozen=True)
 class PairStats:
     """Correspondence statistics of one pair at the final poses."""
@@ -118,13 +110,16 @@ class JointResult:
     ref: int = 0
 
 
-def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=np.inf):
+def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=np.inf,
+           patches_j=None):
     """Correspondences of world points on view j's planes: (mask, r (m,), normals (m, 3)
     in the world). Pairs whose source lies more than ``tan_max`` from the target point
     *along* its tangent plane are dropped: off the edge of the target's data, the plane
     of its last point is extrapolated, and the curvature makes such residuals one-sided
     (kappa d^2 / 2: 0.3 mm at 10 mm on the simulated hull's bilge), which drags nearly
-    free motions by millimetres."""
+    free motions by millimetres. With ``patches_j`` (:mod:`.quadric`) the residual and
+    normal are those of the target point's quadric patch and the returned target point
+    is p's foot on it."""
     p_j = src_w @ Tinv_j[:3, :3].T + Tinv_j[:3, 3]
     d, idx = tree_j.query(p_j, k=1, distance_upper_bound=max_d)
     ok = np.isfinite(d)
@@ -134,10 +129,15 @@ def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=
     n = nrm_j[idx[ok]]
     dv = p_j[ok] - q
     r = np.sum(dv * n, axis=1)
+    j = idx[ok]
     if np.isfinite(tan_max):
         near = np.sum(dv * dv, axis=1) - r * r < tan_max * tan_max
         ok[np.flatnonzero(ok)[~near]] = False
-        r, n, q = r[near], n[near], q[near]
+        r, n, q, j = r[near], n[near], q[near], j[near]
+    if patches_j is not None:
+        p_ok = p_j[ok]
+        r, n = surface_residuals(p_ok, q, j, patches_j)
+        q = p_ok - r[:, None] * n
     return ok, r, n @ R_j.T, q @ R_j.T + (-R_j @ Tinv_j[:3, 3])
 
 
@@ -162,6 +162,7 @@ def joint_refine(
     objective: str = "symmetric",
     accelerate: bool = True,
     noise_mm: float | None = None,
+    surface: str = "quadric",
 ) -> JointResult:
     """Refine all poses jointly (module docstring); returns the new ``T_world_view``.
 
@@ -187,8 +188,10 @@ def joint_refine(
             the back of one surface never pairs with the front of the other, e.g. the
             two sides of a hull's sharp bow), other pairs up to sign.
         noise_mm: floor of the robust scale, the data's own roughness (distance of a
-            point from its neighbours' plane); default :func:`roughness` of ``points``
+            point from its neighbours' plane); default :func:`.quadric.roughness` of ``points``
             (the median over the views).
+        surface: "quadric": residuals on each target point's local quadric patch
+            (:mod:`.quadric`); "plane": on its tangent plane.
     """
     n = len(points)
     if not 0 <= ref < n:
@@ -202,6 +205,10 @@ def joint_refine(
     floor = (float(np.median([roughness(p, nr, tr)
                               for p, nr, tr in zip(points, normals, trees, strict=True)]))
              if noise_mm is None else float(noise_mm))
+    if surface not in ("quadric", "plane"):
+        raise ParameterError(f"unknown target surface {surface!r}")
+    pat = ([fit_patches(p, nr, tr) for p, nr, tr in zip(points, normals, trees, strict=True)]
+           if surface == "quadric" else [None] * n)
     bnd = boundary if boundary is not None else [np.zeros(p.shape[0], bool) for p in points]
     subs, sub_n = [], []
     for k in range(n):
@@ -260,7 +267,7 @@ def joint_refine(
                 c = cand[s, t]
                 Tinv = invert_rigid(T[t])
                 ok, r, n_w, q_w = _match(src_w[s][c], trees[t], points[t], normals[t], Tinv,
-                                         T[t][:3, :3], max_d, bnd[t], tan[t])
+                                         T[t][:3, :3], max_d, bnd[t], tan[t], pat[t])
                 n_s = nrm_w[s][c][ok]
                 compat = normals_agree(n_s, n_w, sgn[s] and sgn[t])
                 if compat.sum() >= 6:
@@ -349,7 +356,7 @@ def joint_refine(
             break
     stats, fit, rmse = _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d,
                                     scale if inlier_mm is None else inlier_mm / 3.0, bnd, sgn,
-                                    cand, tan)
+                                    cand, tan, pat)
     src = [s_k if s_k.shape[0] else points[k] for k, s_k in enumerate(subs)]
     cen_all = np.array([T[k][:3, :3] @ src[k].mean(0) + T[k][:3, 3] for k in range(n)])
     rad_all = np.array([max(float(np.linalg.norm(src[k] - src[k].mean(0), axis=1).max()), 1e-9)
@@ -359,7 +366,7 @@ def joint_refine(
 
 
 def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bnd, sgn, cand,
-                 tan):
+                 tan, pat):
     n = len(points)
     matched = [np.zeros(s.shape[0], dtype=bool) for s in subs]
     sq = np.zeros(n)
@@ -373,7 +380,7 @@ def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bn
             src = subs[s][c] @ T[s][:3, :3].T + T[s][:3, 3]
             Tinv = invert_rigid(T[t])
             ok, r, n_w, _ = _match(src, trees[t], points[t], normals[t], Tinv, T[t][:3, :3],
-                                   max_d, bnd[t], tan[t])
+                                   max_d, bnd[t], tan[t], pat[t])
             nrm = sub_n[s][c] @ T[s][:3, :3].T
             good = normals_agree(nrm[ok], n_w, sgn[s] and sgn[t]) & (np.abs(r) < inl)
             sel = c[np.flatnonzero(ok)[good]]
