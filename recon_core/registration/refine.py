@@ -8,7 +8,9 @@ cycle-consistent selection of pair hypotheses (:mod:`.graph`):
 2. the joint point-to-plane least squares of :mod:`.joint` in two passes: every pair
    whose fine probes touch (within a coarse voxel), from the coarse voxel down, on a
    quarter of the samples; then the pairs whose verified overlap is real
-   (``joint_min_overlap``) on all the fine points, to convergence;
+   (``joint_min_overlap``) on all the fine points, to convergence. Boundary bands are
+   left out of both passes, except in pass 2 the bands that fit the other views as
+   well as the interior does at the pass-1 poses (:func:`reliable_bands`);
 3. **placement support**: at the final poses, the views must be linked to each other
    by pairs with a real overlap (the pass-2 pairs). A view whose share of points on
    other views is below ``fail_fitness``, or that hangs on no such pair, or a group
@@ -122,6 +124,61 @@ def _linked_groups(members: list[int], pairs: list[tuple[int, int]]) -> list[lis
     return sorted(groups.values(), key=lambda g: (-len(g), min(g)))
 
 
+#: a view's boundary band is kept in the final pass when the point-to-plane residuals of
+#: its band points spread at most this much more than its interior points' (below)
+BAND_SPREAD_RATIO = 1.1
+
+
+def _mad(r: np.ndarray) -> float:
+    return float(1.4826 * np.median(np.abs(r - np.median(r))))
+
+
+def reliable_bands(prepared, T, pairs, dist_mm: float, min_points: int = 200,
+                   sample: int = 6000) -> list[bool]:
+    """Per view: whether its boundary band fits the other views as well as its interior.
+
+    :func:`.features.boundary_band` points are left out of the joint step (Turk & Levoy
+    1994): range data at silhouettes is noisier and biased. That is a property of the
+    sensor, and it can be measured: at poses T, the point-to-plane residuals of a view's
+    fine points on the views it overlaps (``pairs``; targets off their own band, normals
+    agreeing), split into band and interior. Where the band's robust spread is within
+    ``BAND_SPREAD_RATIO`` of the interior's, the band is as good as the rest and is kept
+    (about ``sample`` of each view's fine points, strided, are measured).
+    Measured (residual spread band / interior): the Stanford bunny's real scans
+    1.24-1.59 (band medians +0.01 to +0.07 mm off: biased); the simulated hull 1.00-1.29;
+    the simulated propeller 0.85-0.97, where the band holds 31-43 % of the points and
+    the blade edges and tips in it are what pins the screw motion along the blades
+    (dropped: one 50 k point set converged 0.9 mm off along it, from the true poses too).
+    """
+    trees = {k: cKDTree(prepared[k].points[-1]) for k in {k for ij in pairs for k in ij}}
+    out = []
+    for k, pk in enumerate(prepared):
+        rb, ri = [], []
+        step = max(1, pk.points[-1].shape[0] // sample)
+        pts, nrm, band = pk.points[-1][::step], pk.normals[-1][::step], pk.boundary[::step]
+        for i, j in pairs:
+            if k not in (i, j):
+                continue
+            m = j if k == i else i
+            pm = prepared[m]
+            D = invert_rigid(T[m]) @ T[k]
+            x = transform_points(D, pts)
+            d, idx = trees[m].query(x, k=1, distance_upper_bound=dist_mm)
+            ok = np.isfinite(d)
+            ok[ok] = ~pm.boundary[idx[ok]] & normals_agree(
+                nrm[ok] @ D[:3, :3].T, pm.normals[-1][idx[ok]], pk.signed and pm.signed)
+            r = np.sum((x[ok] - pm.points[-1][idx[ok]]) * pm.normals[-1][idx[ok]], axis=1)
+            rb.append(r[band[ok]])
+            ri.append(r[~band[ok]])
+        if not rb:
+            out.append(False)
+            continue
+        b, i_ = np.concatenate(rb), np.concatenate(ri)
+        out.append(bool(b.size >= min_points and i_.size >= min_points
+                        and _mad(b) <= BAND_SPREAD_RATIO * _mad(i_)))
+    return out
+
+
 class _Arrays:
     """The fine level of every view, as the joint step takes it."""
 
@@ -214,6 +271,11 @@ def finish_selection(start: Start, prepared, prm, hints, v0, vf, inlier_mm):
     T, members, reasons, ref = list(start.T), list(start.members), dict(start.reasons), start.ref
     jr1 = start.jr
     jr = None
+    if jr1 is not None:  # keep the boundary bands that fit as well as the interior
+        strong = [(s.i, s.j) for s in jr1.pairs if s.overlap >= prm.joint_min_overlap]
+        for k, ok in enumerate(reliable_bands(prepared, T, strong, 3.0 * vf)):
+            if ok:
+                arr.bnd[k] = np.zeros_like(arr.bnd[k])
     for _ in range(len(prepared)):
         if jr1 is None:
             if prm.joint_iterations > 0:  # verified pairs whose views do not even touch

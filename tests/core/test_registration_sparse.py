@@ -103,15 +103,48 @@ def sparse_propeller():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", [0, 1])
-def test_sparse_propeller_registers_within_0_5_mm(sparse_propeller, seed):
-    """20 000 points per view from scratch. Measured before the fix: two views 230-241 mm
-    off, no view failed, no warning (seeds 0 and 1); after: worst 0.17 / 0.25 mm."""
+@pytest.mark.parametrize("seed, n", [(0, 20_000), (1, 20_000), (2, 50_000), (0, 10_000)])
+def test_sparse_propeller_registers_within_0_5_mm(sparse_propeller, seed, n):
+    """From scratch. Measured before: seeds 0 and 1 at 20 k, two views 230-241 mm off
+    (the cycle vote), seed 2 at 50 k, 0.89 mm (the screw motion along the blades, with
+    the blade edges left out as boundary band), seed 0 at 10 k, 0.70 mm; no view failed,
+    no warning at 20 k / 50 k. After: worst 0.30 / 0.25 / 0.10 / 0.23 mm."""
     from recon_core.registration import register_views
 
-    scans = sparse_propeller(seed, 20_000)
+    scans = sparse_propeller(seed, n)
     views = [s.view for s in scans]
     res = register_views(views)
     assert not res.failed, res.warnings
     M = all_pair_errors([s.T_world_view for s in scans], res.T_world_view, views, BLADES)
     assert np.nanmax(M) <= 0.5, np.round(M, 2)
+
+
+def _patch_view(name, x0, x1, rng, edge_noise_mm):
+    """A bumpy patch z = f(x, y) over x in [x0, x1], y in [0, 120] mm, 0.15 mm noise, and
+    ``edge_noise_mm`` more within 6 mm of the patch's edge (a sensor's silhouette)."""
+    from recon_core.types import View
+
+    x, y = np.meshgrid(np.arange(x0, x1, 0.8), np.arange(0.0, 120.0, 0.8))
+    x, y = x.ravel(), y.ravel()
+    z = 3.0 * np.sin(x / 17.0) * np.cos(y / 23.0)
+    edge = np.minimum.reduce([x - x0, x1 - x, y, 120.0 - y]) < 6.0
+    z = z + rng.normal(0.0, 0.15, x.size) + edge * rng.normal(0.0, edge_noise_mm, x.size)
+    return View(name, np.column_stack([x, y, z]))
+
+
+@pytest.mark.parametrize("edge_noise_mm, kept", [(0.0, True), (0.5, False)])
+def test_boundary_band_kept_only_where_it_fits_as_well_as_the_interior(edge_noise_mm, kept):
+    """The joint step drops each view's boundary band (real scanners: noisier, biased
+    silhouettes); a band that fits the other view as well as the interior is kept (on
+    the simulated propeller it holds the blade edges that pin the screw motion).
+    Measured spread ratios band / interior: 0.94 / 0.92 clean, 1.52 / 2.05 noisy."""
+    from recon_core.registration import choose_voxel_sizes, prepare_view
+    from recon_core.registration.refine import reliable_bands
+
+    rng = np.random.default_rng(5)
+    views = [_patch_view("a", 0.0, 100.0, rng, edge_noise_mm),
+             _patch_view("b", 40.0, 140.0, rng, edge_noise_mm)]
+    coarse, fine = choose_voxel_sizes(views, 2500, 30000)
+    prep = [prepare_view(v, coarse, fine) for v in views]
+    assert all(p.boundary.mean() > 0.05 for p in prep)
+    assert reliable_bands(prep, [np.eye(4), np.eye(4)], [(0, 1)], 3.0 * fine) == [kept, kept]
