@@ -198,13 +198,23 @@ def fit_curves_common(
     history: list[tuple[int, float, float]] = []
     converged = False
     it = 0
+    last = None  # the last solved (layout, net, parameters, distances)
     for it in range(1, max_iterations + 1):
         # solve, project; param_correction more times: solve again at the foot points
-        for _ in range(param_correction + 1):
-            P = _solve_all(Q, sec, u, K, lay, fixed_ends, smoothing, ends)
-            u, d = project_to_curves(
-                p, lay.work_knots, _wrap_rows(lay, P), sec, Q, u, newton_steps, closed, fixed
-            )
+        try:
+            for _ in range(param_correction + 1):
+                P = _solve_all(Q, sec, u, K, lay, fixed_ends, smoothing, ends)
+                u, d = project_to_curves(
+                    p, lay.work_knots, _wrap_rows(lay, P), sec, Q, u, newton_steps, closed, fixed
+                )
+        except FittingError:
+            # a refined span left one section without data (its parameters moved in the
+            # projection after the split was checked): keep the last solvable knots
+            if last is None:
+                raise
+            lay, P, u, d = last
+            break
+        last = (lay, P, u, d)
         history.append((lay.n_ctrl, float(np.sqrt(np.mean(d**2))), float(d.max())))
         brk = lay.breaks
         span_of = lay.span_of(u)
