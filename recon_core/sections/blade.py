@@ -39,7 +39,12 @@ lengths and angles are those of the expanded section.
   expected values follow from :func:`design_mid_chord`.
 * **max thickness**: the largest back − face distance normal to the nose–tail line;
   **max camber**: the largest camber-line offset towards the back (positive for the
-  usual camber towards the suction side, which faces upstream).
+  usual camber towards the suction side, which faces upstream); **mean camber**: its
+  mean over s/c ∈ [0.2, 0.8], offsets measured towards −x whichever end is the LE, so
+  its sign says which way x points without the nose–tail decision (see
+  :mod:`.propeller`, step 5).
+* ``le_upstream=True`` (or False) takes the LE at the upstream (downstream) end instead
+  of by roundness, once the frame's direction is known.
 """
 
 from __future__ import annotations
@@ -74,12 +79,13 @@ class BladeSectionParams:
     te_ux: np.ndarray
     mid_ux: np.ndarray
     n_points: int
+    mean_camber_mm: float = float("nan")
 
     def to_dict(self) -> dict:
         out = {k: getattr(self, k) for k in (
             "r_mm", "r_over_R", "chord_mm", "pitch_mm", "pitch_angle_deg", "rake_mm",
             "skew_deg", "max_thickness_mm", "max_camber_mm", "right_handed", "le_upstream",
-            "n_points")}
+            "n_points", "mean_camber_mm")}
         for k in ("le_ux", "te_ux", "mid_ux"):
             out[k] = [float(v) for v in getattr(self, k)]
         return {k: (float(v) if isinstance(v, (float, np.floating)) else v) for k, v in out.items()}
@@ -144,8 +150,9 @@ def _chord_frame(le: np.ndarray, te: np.ndarray):
 TE_FIT = (0.8, 0.95)
 
 
-def _analyse(segs, verts, le, te, n_grid, edge_fit, te_fit=TE_FIT):
-    """One round: sides in the frame of (le, te) → new LE, TE, the sides and the grid."""
+def _analyse(segs, verts, le, te, n_grid, edge_fit, te_fit=TE_FIT, le_upstream=None):
+    """One round: sides in the frame of (le, te) → new LE, TE, the sides and the grid;
+    ``le_upstream`` (bool) picks the LE end by its x instead of by roundness."""
     e_t, e_n = _chord_frame(le, te)
     proj = (verts - te) @ e_t
     s_min, s_max = float(proj.min()), float(proj.max())
@@ -160,6 +167,9 @@ def _analyse(segs, verts, le, te, n_grid, edge_fit, te_fit=TE_FIT):
     near_lo = (frac >= 0.02) & (frac <= 0.08)
     near_hi = (frac >= 0.92) & (frac <= 0.98)
     le_at_max = float(thick[near_hi].mean()) >= float(thick[near_lo].mean())
+    if le_upstream is not None:  # the known flow direction decides, not the roundness
+        x_hi, x_lo = float(verts[int(np.argmax(proj)), 1]), float(verts[int(np.argmin(proj)), 1])
+        le_at_max = (x_hi < x_lo) == bool(le_upstream)
     sf = (s_max - s_grid) / c if le_at_max else (s_grid - s_min) / c  # from the LE
     cam = 0.5 * (up + dn)
     i_le = int(np.argmax(proj)) if le_at_max else int(np.argmin(proj))
@@ -183,6 +193,7 @@ def blade_parameters(
     edge_fit: bool = True,
     te_fit: tuple[float, float] = TE_FIT,
     rounds: int = 3,
+    le_upstream: bool | None = None,
 ) -> BladeSectionParams:
     """Parameters of one blade section from its expanded polylines (module doc).
 
@@ -195,6 +206,8 @@ def blade_parameters(
         edge_fit: take the TE's offset from the fitted camber line (module doc).
         te_fit: chord fractions from the LE of that fit.
         rounds: refinement rounds of the nose–tail line.
+        le_upstream: the frame's x is known to point downstream (True) or upstream
+            (False): the LE is the end on that side, not the rounder one.
 
     Raises:
         ParameterError: bad arrays; FittingError: a section with no usable shape.
@@ -212,9 +225,11 @@ def blade_parameters(
     segs = _segments(pcs)
     a, b = _farthest_pair(verts)
     le, te = a, b
-    le, te, sf, up, dn, _ = _analyse(segs, verts, le, te, int(n_grid), edge_fit, te_fit)
+    le, te, sf, up, dn, _ = _analyse(segs, verts, le, te, int(n_grid), edge_fit, te_fit,
+                                     le_upstream)
     for _ in range(max(1, int(rounds)) - 1):
-        le, te, sf, up, dn, _ = _analyse(segs, verts, le, te, int(n_grid), edge_fit, te_fit)
+        le, te, sf, up, dn, _ = _analyse(segs, verts, le, te, int(n_grid), edge_fit, te_fit,
+                                         le_upstream)
     chord = float(np.linalg.norm(le - te))
     d = le - te
     phi = float(np.arctan2(abs(d[1]), abs(d[0])))
@@ -241,6 +256,7 @@ def blade_parameters(
         te_ux=te,
         mid_ux=mid,
         n_points=int(verts.shape[0]),
+        mean_camber_mm=float(np.mean((0.5 * (up + dn))[(sf >= 0.2) & (sf <= 0.8)])),
     )
 
 

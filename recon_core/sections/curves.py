@@ -69,11 +69,15 @@ def fit_blade_section_curves(loops: list[np.ndarray], tol_mm: float = 0.05, degr
 
 
 def blade_loops(mesh, T_world_prop: np.ndarray, blade_count: int, tip_radius_mm: float,
-                r_over_R, n_side: int = 80) -> tuple[np.ndarray, list[list[BladeSectionParams | None]]]:
+                r_over_R, n_side: int = 80, le_upstream: bool | None = None,
+                ) -> tuple[np.ndarray, list[list[BladeSectionParams | None]]]:
     """Resampled section loops of every blade for the skinning route.
 
     Returns ``loops`` (Z, M, 2 n_side − 1, 3) world points (NaN where a section could not
     be analysed) and the per-radius, per-blade parameters used to lay them out.
+    ``le_upstream``: the frame's x is known to point downstream (True, as
+    :func:`.propeller.blade_table` leaves it) or upstream: every LE is then taken at that
+    end (:func:`.blade.blade_parameters`), not by its roundness.
     """
     from .cylindrical import cylindrical_sections, unroll
     from .propeller import blade_offsets, split_by_blade
@@ -94,7 +98,7 @@ def blade_loops(mesh, T_world_prop: np.ndarray, blade_count: int, tip_radius_mm:
                 continue
             ux = [unroll(p, T, s.value_mm, th) for p in pieces]
             try:
-                bp = blade_parameters(ux, s.value_mm, R)
+                bp = blade_parameters(ux, s.value_mm, R, le_upstream=le_upstream)
                 loops[k, i] = section_loop_3d(ux, bp, T, th, n_side)
             except FittingError:  # a section too broken to analyse: left NaN
                 row.append(None)

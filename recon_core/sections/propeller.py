@@ -14,9 +14,15 @@
    requested radius; the table holds the **median over the blades** (robust to one
    blade's mesh defect; for the chord the upper quartile, :data:`CHORD_QUANTILE`) and
    the spread (max − min) between blades.
-5. Orientation: the LE is found by its roundness; if most sections have it downstream,
-   the frame's x points upstream, and the frame is turned 180° about its y axis (blade 0
-   stays on +y) and the table recomputed. ``frame_flipped`` says so.
+5. Orientation: the back (suction side, convex) of a cambered section faces upstream,
+   so the sign of the sections' mean camber measured towards −x (:mod:`.blade`) tells
+   which way x points, whichever end each section took for its LE; where it does not
+   decide (under :data:`CAMBER_DECISIVE` of the sections agree: uncambered blades),
+   the majority of the LEs found by roundness does. If x points upstream, the frame is
+   turned 180° about its y axis (blade 0 stays on +y); ``frame_flipped`` says so. The
+   table is then computed with every LE at its section's upstream end: on a sparse
+   scan's mesh (the demo propeller, 5 × 20 k points) the roundness test picked the TE
+   on half the sections and the camber sign was right on all of them.
 """
 
 from __future__ import annotations
@@ -37,6 +43,8 @@ from .section import Section
 #: erodes the edges (on Poisson meshes of VP1304 scans the median chord ran 0.2-0.9 %
 #: short, the upper quartile -0.5 ... +0.6 %)
 CHORD_QUANTILE = 0.75
+#: the share of sections whose mean-camber sign must agree for it to orient the frame
+CAMBER_DECISIVE = 0.75
 
 FIELDS = ("chord_mm", "pitch_mm", "pitch_angle_deg", "rake_mm", "skew_deg",
           "max_thickness_mm", "max_camber_mm")
@@ -156,6 +164,15 @@ def _raw_params(sections, T, z, R, psi, bp_kwargs=None):
     return raw
 
 
+def x_points_upstream(found: list[BladeSectionParams]) -> bool:
+    """Step 5: the camber sign if decisive, else the roundness majority."""
+    cam = np.array([p.mean_camber_mm for p in found])
+    cam = cam[np.isfinite(cam)]
+    if cam.size and max(np.mean(cam > 0), np.mean(cam < 0)) >= CAMBER_DECISIVE:
+        return bool(np.mean(cam > 0) < 0.5)
+    return bool(np.mean([p.le_upstream for p in found]) < 0.5)
+
+
 def blade_table(
     mesh: Mesh,
     T_world_prop: np.ndarray,
@@ -198,17 +215,19 @@ def blade_table(
     xx = np.clip(x[:, None] + offs[None, :], 1e-3, 0.999)  # (M, O)
     radii = xx.ravel() * R
     sections = cylindrical_sections(mesh, radii, T[:3, 3], T[:3, 0])
+    psi = blade_offsets(sections, T, z, 0.65 * R)
+    raw = _raw_params(sections, T, z, R, psi, section_kwargs)
+    found = [p for per in raw for p in per if p is not None]
+    if not found:
+        raise FittingError("no blade section could be analysed")
     flipped = False
-    for _ in range(2):  # at most one flip
-        psi = blade_offsets(sections, T, z, 0.65 * R)
-        raw = _raw_params(sections, T, z, R, psi, section_kwargs)
-        ups = [p.le_upstream for per in raw for p in per if p is not None]
-        if not ups:
-            raise FittingError("no blade section could be analysed")
-        if not orient or np.mean(ups) >= 0.5 or flipped:
-            break
-        T = T @ np.diag([-1.0, 1.0, -1.0, 1.0])
-        flipped = True
+    if orient:
+        if x_points_upstream(found):
+            T = T @ np.diag([-1.0, 1.0, -1.0, 1.0])
+            flipped = True
+            psi = blade_offsets(sections, T, z, 0.65 * R)
+        kw = {**(section_kwargs or {}), "le_upstream": True}
+        raw = _raw_params(sections, T, z, R, psi, kw)
     m, o = xx.shape
     per_blade, values, spread = {}, {}, {}
     d = xx - x[:, None]
