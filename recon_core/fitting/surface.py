@@ -79,7 +79,6 @@ from .parametrize import (
 from .project import project_to_surface
 from .results import SurfaceFit
 
-
 #: a function (u, v) (N,) each in [0, 1] → (N, 3) points: the surface a fit falls back to
 Prior = Callable[[np.ndarray, np.ndarray], np.ndarray]
 

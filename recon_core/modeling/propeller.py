@@ -13,6 +13,7 @@ import numpy as np
 
 from ..errors import FittingError
 from ..fitting import CylinderBase, centripetal_params, skin_sections
+from ..fitting.refit import refit_surface
 from ..params.fitting import FitParams
 from ..params.sections import SectionParams, SegmentationParams
 from ..sections import blade_loops, blade_table
@@ -150,14 +151,22 @@ def fill_from_other_blades(loops: np.ndarray, T_world_prop: np.ndarray,
     return out, taken
 
 
-def _blade_patches(mesh: Mesh, seg, T: np.ndarray, sec: SectionParams, fit: FitParams,
-                   warnings: list[str]) -> list[Patch]:
+def _segmented_blade(seg, T_world_prop: np.ndarray, k: int) -> int:
+    """The segmentation's number of blade k of the frame ``T_world_prop``: the blade
+    table turns a frame whose x points upstream 180° about y, which takes θ to −θ."""
+    flipped = float(T_world_prop[:3, 0] @ seg.T_world_prop[:3, 0]) < 0.0
+    return (-k) % seg.blade_count if flipped else k
+
+
+def _blade_patches(mesh: Mesh, points: np.ndarray, seg, T: np.ndarray, sec: SectionParams,
+                   fit: FitParams, warnings: list[str]) -> list[Patch]:
     """Each blade skinned through its section loops (TE first and last); sections a
     blade lacks are taken from the others (:func:`fill_from_other_blades`)."""
     R, z = seg.tip_radius_mm, seg.blade_count
     x0 = min((seg.hub_radius_mm + max(1.0, 0.015 * R)) / R, 0.5)
     radii = np.linspace(x0, SKIN_TIP, SKIN_SECTIONS)
-    loops, _ = blade_loops(mesh, T, z, R, radii, sec.loop_points_per_side)
+    # T is the blade table's frame, x downstream: every LE is its section's upstream end
+    loops, _ = blade_loops(mesh, T, z, R, radii, sec.loop_points_per_side, le_upstream=True)
     loops = np.stack([orient_blade_loops(loops[k], T) for k in range(z)])
     loops, taken = fill_from_other_blades(loops, T)
     c = fit.curve
@@ -189,9 +198,17 @@ def _blade_patches(mesh: Mesh, seg, T: np.ndarray, sec: SectionParams, fit: FitP
         except FittingError as e:
             warnings.append(f"blade {k}: skinning failed: {e}")
             continue
-        out.append(Patch(f"blade_{k}", f.arrays, "skinned", f.rms_mm, f.max_mm,
-                         int(sum(len(s) for s in secs)), f.converged,
-                         np.asarray(seg.blade_indices[k])))
+        idx = np.asarray(seg.blade_indices[_segmented_blade(seg, T, k)])
+        try:  # the skin moved onto the blade's own points (it is the mesh's, not theirs)
+            g = refit_surface(f.arrays, points[idx], smoothing=fit.surface.smoothing,
+                              seam_u=True)
+        except FittingError as e:
+            warnings.append(f"blade {k}: the skin could not be refitted to its points: {e}")
+            out.append(Patch(f"blade_{k}", f.arrays, "skinned", f.rms_mm, f.max_mm,
+                             int(sum(len(s) for s in secs)), f.converged, idx))
+            continue
+        out.append(Patch(f"blade_{k}", g.arrays, "skinned+refit", g.rms_mm, g.max_mm,
+                         int(g.u.size), f.converged, idx))
     return out
 
 
@@ -211,7 +228,7 @@ def model_propeller(points: np.ndarray, normals: np.ndarray | None, mesh: Mesh,
     T = table.T_world_prop
     warnings: list[str] = []
     report_progress(progress, 0.4, "propeller: skinning the blades")
-    patches = _blade_patches(mesh, seg, T, sec_params, fit_params, warnings)
+    patches = _blade_patches(mesh, points, seg, T, sec_params, fit_params, warnings)
     report_progress(progress, 0.8, "propeller: hub")
     hub = _hub_patch(points, seg, fit_params)
     if hub is None:
