@@ -82,6 +82,46 @@ def test_missing_root_sections_are_taken_from_the_other_blades():
     assert err.max() < 0.2, err.max()
 
 
+def _flat_patch(n=10, size=100.0):
+    from recon_core.bspline import SurfaceArrays
+
+    g = np.linspace(0.0, size, n)
+    ctrl = np.stack([*np.meshgrid(g, g, indexing="ij"), np.zeros((n, n))], axis=-1)
+    k = np.concatenate([np.zeros(4), np.linspace(0, 1, n - 2)[1:-1], np.ones(4)])
+    return SurfaceArrays(3, 3, k, k, ctrl)
+
+
+def test_refit_moves_a_surface_onto_its_points_and_keeps_it_where_there_are_none():
+    from recon_core.fitting.refit import refit_surface
+
+    base = _flat_patch()
+    rng = np.random.default_rng(0)
+    xy = rng.uniform([2.0, 2.0], [45.0, 98.0], (6000, 2))  # points over x < 45 only
+    pts = np.column_stack([xy, 0.8 + rng.normal(0.0, 0.1, len(xy))])  # 0.8 mm off
+    f = refit_surface(base, pts)
+    u, v = np.meshgrid(np.linspace(0, 1, 60), np.linspace(0, 1, 60), indexing="ij")
+    S = surface_eval(f.arrays, u.ravel(), v.ravel())[:, 0]
+    seen = (S[:, 0] > 5) & (S[:, 0] < 40) & (S[:, 1] > 5) & (S[:, 1] < 95)
+    far = S[:, 0] > 75
+    assert np.abs(S[seen, 2] - 0.8).max() < 0.1, np.abs(S[seen, 2] - 0.8).max()
+    assert np.abs(S[far, 2]).max() < 0.15, np.abs(S[far, 2]).max()
+    assert f.rms_mm < 0.12
+
+
+def test_frame_direction_from_the_camber_when_the_noses_do_not_tell():
+    from recon_core.sections.propeller import x_points_upstream
+
+    class Sec:  # the two cues of a section: its mean camber sign and its LE guess
+        def __init__(self, cam, up):
+            self.mean_camber_mm, self.le_upstream = cam, up
+
+    coin = [Sec(1.2, i % 2 == 0) for i in range(40)]  # noses: a coin toss
+    assert not x_points_upstream(coin)
+    assert x_points_upstream([Sec(-s.mean_camber_mm, s.le_upstream) for s in coin])
+    flat = [Sec(0.01 * (-1) ** i, i % 4 != 0) for i in range(40)]  # uncambered: noses
+    assert not x_points_upstream(flat)
+
+
 @pytest.fixture(scope="module")
 def sparse_demo_job(tmp_path_factory):
     from hullscan.samples import simulate_sample
@@ -122,3 +162,14 @@ def test_sparse_demo_hub_surface_on_the_true_cylinder(sparse_demo_job):
     S = transform_points(T_true_est, surface_eval(hub, u.ravel(), v.ravel())[:, 0])
     e = np.hypot(S[:, 1], S[:, 2]) - syn.default_propeller().hub_radius_mm
     assert np.abs(e).max() < 0.3, (e.min(), e.max())
+
+
+@pytest.mark.slow
+def test_sparse_demo_passes_inspection_on_every_patch(sparse_demo_job):
+    _, ws = sparse_demo_job
+    dev = ws.read_json("deviation.json")
+    assert dev["stats"]["within_tolerance"] >= 0.95, dev["stats"]
+    per = dev["per_patch"]
+    assert sorted(per) == ["blade_0", "blade_1", "blade_2", "blade_3", "hub"], sorted(per)
+    for name, st in per.items():
+        assert st["within_tolerance"] >= 0.93 and abs(st["mean_mm"]) < 0.15, (name, st)
