@@ -108,7 +108,8 @@ def test_sparse_propeller_registers_within_0_5_mm(sparse_propeller, seed, n):
     """From scratch. Measured before: seeds 0 and 1 at 20 k, two views 230-241 mm off
     (the cycle vote), seed 2 at 50 k, 0.89 mm (the screw motion along the blades, with
     the blade edges left out as boundary band), seed 0 at 10 k, 0.70 mm; no view failed,
-    no warning at 20 k / 50 k. After: worst 0.30 / 0.25 / 0.10 / 0.23 mm."""
+    no warning at 20 k / 50 k. After: worst 0.30 / 0.25 / 0.10 / 0.23 mm; with the
+    quadric-patch residuals of the joint step (f5e8fa7) 0.38 / 0.30 / 0.21 / 0.27 mm."""
     from recon_core.registration import register_views
 
     scans = sparse_propeller(seed, n)
