@@ -113,10 +113,19 @@ def build_report(ws: Workspace, params: PipelineParams) -> dict:
     if deviation is not None and deviation["stats"].get("within_tolerance") is not None:
         share = float(deviation["stats"]["within_tolerance"])
         need = params.deviation.required_share
+        # a view the registration leaves nearly free can slide along the surface into
+        # itself (a blade along its helix, a strake along the hull): the deviation cannot
+        # see that, so the verdict says it instead of passing silently
+        weak = [v.get("name", "?") for v in reg.get("views", [])
+                if v.get("weakly_constrained") and not v.get("failed")]
+        caveat = (f"; registration weakly constrained for {len(weak)} view(s) "
+                  f"({', '.join(map(str, weak))}): a slide along the surface does not show in "
+                  "the deviation, check the registration warnings" if weak else "")
         verdict = {"pass": share >= need, "share_within_tolerance": share,
                    "required_share": need, "tolerance_mm": tol,
+                   "weakly_constrained_views": weak,
                    "message": f"{'PASS' if share >= need else 'FAIL'}: {100 * share:.1f} % of the "
-                              f"points within ±{tol:g} mm (required {100 * need:.0f} %)"}
+                              f"points within ±{tol:g} mm (required {100 * need:.0f} %){caveat}"}
     timings = {}
     for stage in STAGES:
         done = _opt(ws, stage_done_marker(stage))
