@@ -33,9 +33,7 @@ its residual the distance to the patch and its normal the patch's at the foot po
 Along a nearly free motion the plane's residual is dominated by the tangential offset
 times the normal's error (measured on the simulated hull's keel strips at 0.5 mm noise:
 the Gauss-Newton information along the slide 8 times too large, the joint step pulled
-3-12 mm off the truth; 0.8-3.7 mm on the patches, over four noise draws). The scale
-floor is then the residual roughness on the patches (0.0025 mm noise-free, where the
-plane's is 0.07 mm of curvature).
+3-12 mm off the truth; 1.4 mm on the patches).
 """
 
 from __future__ import annotations
@@ -47,7 +45,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import ProgressFn, invert_rigid, report_progress
-from .quadric import fit_patches, patch_roughness, roughness, surface_residuals
+from .quadric import fit_patches, roughness, surface_residuals
 from .verify import normals_agree
 
 
@@ -138,7 +136,7 @@ def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=
         r, n, q, j = r[near], n[near], q[near], j[near]
     if patches_j is not None:
         p_ok = p_j[ok]
-        r, n = surface_residuals(p_ok, j, patches_j, pts_j, tree_j)
+        r, n = surface_residuals(p_ok, q, j, patches_j)
         q = p_ok - r[:, None] * n
     return ok, r, n @ R_j.T, q @ R_j.T + (-R_j @ Tinv_j[:3, 3])
 
@@ -189,9 +187,9 @@ def joint_refine(
             views matches only normals that agree in sign (:func:`.verify.normals_agree`:
             the back of one surface never pairs with the front of the other, e.g. the
             two sides of a hull's sharp bow), other pairs up to sign.
-        noise_mm: floor of the robust scale; default the data's own roughness, the
-            median over the views of :func:`.quadric.patch_roughness` (residuals on the
-            patches) or, on planes, :func:`.quadric.roughness`.
+        noise_mm: floor of the robust scale, the data's own roughness (distance of a
+            point from its neighbours' plane); default :func:`.quadric.roughness` of ``points``
+            (the median over the views).
         surface: "quadric": residuals on each target point's local quadric patch
             (:mod:`.quadric`); "plane": on its tangent plane.
     """
@@ -204,13 +202,13 @@ def joint_refine(
     # the tangential reach of a target point: its spacing (median neighbour distance)
     tan = [float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
            for tr, p in zip(trees, points, strict=True)]
+    floor = (float(np.median([roughness(p, nr, tr)
+                              for p, nr, tr in zip(points, normals, trees, strict=True)]))
+             if noise_mm is None else float(noise_mm))
     if surface not in ("quadric", "plane"):
         raise ParameterError(f"unknown target surface {surface!r}")
-    pat = ([fit_patches(p, nr) for p, nr in zip(points, normals, strict=True)]
+    pat = ([fit_patches(p, nr, tr) for p, nr, tr in zip(points, normals, trees, strict=True)]
            if surface == "quadric" else [None] * n)
-    floor = float(noise_mm) if noise_mm is not None else float(np.median([
-        roughness(p, nr, tr) if pt is None else patch_roughness(p, pt, tr)
-        for p, nr, tr, pt in zip(points, normals, trees, pat, strict=True)]))
     bnd = boundary if boundary is not None else [np.zeros(p.shape[0], bool) for p in points]
     subs, sub_n = [], []
     for k in range(n):

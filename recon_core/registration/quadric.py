@@ -26,29 +26,28 @@ the residual continuous as the nearest point changes (neighbouring patches agree
 
 from __future__ import annotations
 
-import weakref
-
 import numpy as np
 from scipy.spatial import cKDTree
 
 
 class Patches:
     """Quadric patches of a cloud's points, fitted on first use (only the points some
-    correspondence lands on): frame rows (e1, e2, n) (N, 3, 3), coefficients (N, 6).
-    The cloud itself is not kept: :meth:`ensure` takes it (and its KD-tree) each time."""
+    correspondence lands on): frame rows (e1, e2, n) (N, 3, 3), coefficients (N, 6)."""
 
-    def __init__(self, normals: np.ndarray, k: int = 16) -> None:
-        self.k = int(k)
+    def __init__(self, points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = None,
+                 k: int = 16) -> None:
+        self.points = points
+        self.tree = tree if tree is not None else cKDTree(points)
+        self.k = int(min(k, points.shape[0]))
         self.frame = _frames(normals)
-        self.coef = np.zeros((normals.shape[0], 6))
-        self.done = np.zeros(normals.shape[0], dtype=bool)
+        self.coef = np.zeros((points.shape[0], 6))
+        self.done = np.zeros(points.shape[0], dtype=bool)
 
-    def ensure(self, idx: np.ndarray, points: np.ndarray, tree: cKDTree) -> None:
-        """Fit the patches of the points ``idx`` of ``points`` not fitted yet."""
+    def ensure(self, idx: np.ndarray) -> None:
+        """Fit the patches of the points ``idx`` not fitted yet."""
         todo = np.unique(idx[~self.done[idx]])
         if todo.size:
-            k = min(self.k, points.shape[0])
-            self.coef[todo] = _fit(points, tree, self.frame, todo, k)
+            self.coef[todo] = _fit(self.points, self.tree, self.frame, todo, self.k)
             self.done[todo] = True
 
 
@@ -69,48 +68,29 @@ def _fit(points: np.ndarray, tree: cKDTree, frame: np.ndarray, which: np.ndarray
     neighbours; the quadratic terms are ridge-regularised (a fit on nearly collinear
     neighbours falls back towards the plane through them)."""
     d, idx = tree.query(points[which], k=k)
-    h = np.maximum(d[:, -1], 1e-9)  # (m,) each patch's radius: its conditioning scale
+    h = max(float(np.median(d[:, -1])), 1e-9)  # length scale of the conditioning
     X = points[idx] - points[which][:, None, :]
-    L = np.einsum("mki,mji->mkj", X, frame[which]) / h[:, None, None]  # (m, k, 3) local
+    L = np.einsum("mki,mji->mkj", X, frame[which]) / h  # (m, k, 3) local, scaled
     u, v, w = L[..., 0], L[..., 1], L[..., 2]
     A = np.stack([u * u, u * v, v * v, u, v, np.ones_like(u)], axis=-1)
     M = np.einsum("mki,mkj->mij", A, A)
     M[:, [0, 1, 2], [0, 1, 2]] += 1e-3 * k
     c = np.linalg.solve(M, np.einsum("mki,mk->mi", A, w)[..., None])[..., 0]
     # back to millimetres: w = h W(u / h, v / h) scales the quadratic terms by 1 / h
-    one = np.ones_like(h)
-    return c * np.stack([1.0 / h, 1.0 / h, 1.0 / h, one, one, h], axis=1)
+    return c * np.array([1.0 / h, 1.0 / h, 1.0 / h, 1.0, 1.0, h])
 
 
-#: patches of the clouds seen lately, by array identity (a view's fine level is refined
-#: several times per registration: pass 1 per graph selection, pass 2); weak references
-#: tell a reused id from the same array, and a dead cloud's entry is dropped
-_CACHE: dict[int, tuple[weakref.ref, weakref.ref, Patches]] = {}
+def fit_patches(points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = None,
+                k: int = 16) -> Patches:
+    """:class:`Patches` of ``points`` (N, 3) with unit ``normals`` (N, 3) (lazy fits)."""
+    return Patches(points, normals, tree, k)
 
 
-def fit_patches(points: np.ndarray, normals: np.ndarray, k: int = 16) -> Patches:
-    """:class:`Patches` of ``points`` (N, 3) with unit ``normals`` (N, 3) (lazy fits),
-    shared by calls on the same two arrays (read-only inputs, as a view's levels)."""
-    hit = _CACHE.get(id(points))
-    if hit is not None and hit[0]() is points and hit[1]() is normals and hit[2].k == k:
-        return hit[2]
-    pat = Patches(normals, k)
-    for key in [key for key, e in _CACHE.items() if e[0]() is None or e[1]() is None]:
-        del _CACHE[key]
-    try:
-        _CACHE[id(points)] = (weakref.ref(points), weakref.ref(normals), pat)
-    except TypeError:  # not weak-referenceable: no sharing
-        pass
-    return pat
-
-
-def surface_residuals(p: np.ndarray, idx: np.ndarray, patches: Patches, points: np.ndarray,
-                      tree: cKDTree) -> tuple[np.ndarray, np.ndarray]:
+def surface_residuals(p: np.ndarray, q: np.ndarray, idx: np.ndarray,
+                      patches: Patches) -> tuple[np.ndarray, np.ndarray]:
     """Residuals (m,) and patch normals (m, 3) of points p (m, 3) on the patches of the
-    target points ``idx`` (m,) of ``points`` (the cloud of ``patches``, its ``tree``),
-    all in the target's frame."""
-    patches.ensure(idx, points, tree)
-    q = points[idx]
+    target points ``idx`` (m,) at q = their positions (m, 3), all in the target's frame."""
+    patches.ensure(idx)
     E = patches.frame[idx]
     a, b, c, d, e, f = patches.coef[idx].T
     L = np.einsum("mij,mj->mi", E, p - q)
@@ -137,16 +117,3 @@ def roughness(points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = No
     _, idx = tree.query(probe, k=k + 1)
     c = points[idx[:, 1:]].mean(axis=1)
     return float(1.4826 * np.median(np.abs(np.sum((probe - c) * nrm, axis=1))))
-
-
-def patch_roughness(points: np.ndarray, patches: Patches, tree: cKDTree, m: int = 2000) -> float:
-    """Robust RMS residual (mm) of about ``m`` of the points (strided) on the patch of their
-    nearest other point: :func:`roughness` for residuals measured on the patches (the
-    surface's curvature modelled, what is left is noise and quantisation)."""
-    if points.shape[0] < patches.k + 2:
-        return 0.0
-    probe = points[:: max(1, points.shape[0] // m)]
-    _, idx = tree.query(probe, k=2)
-    r, _ = surface_residuals(probe, idx[:, 1], patches, points, tree)
-    return float(1.4826 * np.median(np.abs(r)))
-

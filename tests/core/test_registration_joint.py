@@ -6,8 +6,7 @@ correspondence that still sees a misalignment along the hull's nearly free slide
 the refinement walked 38.8 mm away from a start 15 mm off (poses from the true hints).
 The residuals are measured on each target point's quadric patch (recon_core.registration
 .quadric), not its tangent plane: the normals' noise no longer pulls the slide (from the
-true hints at 0.1 mm noise 0.95 -> 0.37 mm, at 0.5 mm 6.0 -> 0.78 mm, measured with the
-tree of this commit).
+true hints at 0.1 mm noise 1.0 -> 0.34 mm, at 0.5 mm 3.4 -> 1.4 mm).
 """
 
 from __future__ import annotations
@@ -51,9 +50,8 @@ def test_quadric_patch_distance_on_a_sphere_with_noisy_normals():
     on = np.column_stack([q, np.sqrt(R * R - np.sum(q**2, 1)) - R])
     dist = rng.normal(0, 1.0, 500)
     probes = on + dist[:, None] * (on - centre) / R
-    tree = cKDTree(pts)
-    _, idx = tree.query(probes)
-    r, _ = surface_residuals(probes, idx, fit_patches(pts, nrm), pts, tree)
+    _, idx = cKDTree(pts).query(probes)
+    r, _ = surface_residuals(probes, pts[idx], idx, fit_patches(pts, nrm))
     assert np.max(np.abs(r - dist)) < 0.005
     plane = np.sum((probes - pts[idx]) * nrm[idx], axis=1)
     assert np.max(np.abs(plane - dist)) > 0.02  # what the tangent plane would give
@@ -75,8 +73,8 @@ def _hull_from_true_hints(sigma_mm: float) -> float:
 
 @pytest.mark.slow
 def test_hull_at_0_1_mm_noise_from_the_true_poses_stays_within_0_5_mm():
-    """sigma = 0.1 mm, pose hints = the truth: every pair within 0.5 mm (0.95 mm on the
-    tangent planes; 0.37 mm on the quadric patches)."""
+    """sigma = 0.1 mm, pose hints = the truth: every pair within 0.5 mm (1.0 mm on the
+    tangent planes; 0.34 mm on the quadric patches)."""
     assert _hull_from_true_hints(0.1) <= 0.5
 
 
@@ -84,5 +82,5 @@ def test_hull_at_0_1_mm_noise_from_the_true_poses_stays_within_0_5_mm():
 def test_noise_free_hull_from_the_true_poses_stays_within_0_5_mm():
     """sigma = 0, no outliers, pose hints = the truth: every pair within 0.5 mm (38.8 mm
     with the residuals' MAD as the only scale; 0.21 mm with the roughness floor,
-    0.17 mm on the quadric patches with their own roughness as the floor)."""
+    0.23 mm on the quadric patches)."""
     assert _hull_from_true_hints(0.0) <= 0.5
