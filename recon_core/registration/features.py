@@ -38,6 +38,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import View
+from .quadric import roughness
 from .scanner import scanner_position
 
 #: minimum points a view must keep after thinning to be registered at all
@@ -241,16 +242,6 @@ def _fpfh(points: np.ndarray, normals: np.ndarray, radius: float) -> np.ndarray:
     return np.asarray(feat.data).T.copy()
 
 
-def _roughness(points: np.ndarray, normals: np.ndarray, k: int = 12) -> float:
-    """Robust RMS distance of points from the plane of their k neighbours (mm)."""
-    k = min(k, points.shape[0] - 1)
-    _, idx = cKDTree(points).query(points, k=k + 1)
-    nb = points[idx[:, 1:]]
-    c = nb.mean(axis=1)
-    d = np.abs(np.sum((points - c) * normals, axis=1))
-    return float(1.4826 * np.median(d))
-
-
 def boundary_band(points: np.ndarray, normals: np.ndarray, width_mm: float, k: int = 16) -> np.ndarray:
     """(N,) bool: points within ``width_mm`` of the cloud's boundary (silhouette, holes).
 
@@ -331,7 +322,7 @@ def prepare_view(
         points=tuple(lvl_pts),
         normals=tuple(lvl_nrm),
         fpfh=fpfh,
-        noise_mm=_roughness(lvl_pts[-1], lvl_nrm[-1]),
+        noise_mm=roughness(lvl_pts[-1], lvl_nrm[-1], m=None),
         oriented_by=how,
         boundary=boundary_band(lvl_pts[-1], lvl_nrm[-1], 2.5 * voxels[-1]),
         scanner_mm=scanner,

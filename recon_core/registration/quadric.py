@@ -103,16 +103,17 @@ def surface_residuals(p: np.ndarray, q: np.ndarray, idx: np.ndarray,
 
 
 def roughness(points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = None,
-              k: int = 12, m: int = 2000) -> float:
-    """Robust RMS distance (mm) of about ``m`` of the points (strided) from the plane
-    through their k nearest neighbours' centroid along their normal, as
-    :attr:`.features.PreparedView.noise_mm`: the scale below which a point-to-plane
-    residual says nothing about the poses (noise, voxel quantisation, curvature at the
-    point spacing)."""
-    if points.shape[0] < k + 2:
+              k: int = 12, m: int | None = 2000) -> float:
+    """Robust RMS distance (mm) of about ``m`` of the points (strided; None: all of them)
+    from the plane through their k nearest neighbours' centroid along their normal
+    (:attr:`.features.PreparedView.noise_mm` is this over all the fine points): the scale
+    below which a point-to-plane residual says nothing about the poses (noise, voxel
+    quantisation, curvature at the point spacing)."""
+    k = min(k, points.shape[0] - 1)
+    if k < 1:
         return 0.0
     tree = tree if tree is not None else cKDTree(points)
-    step = max(1, points.shape[0] // m)
+    step = 1 if m is None else max(1, points.shape[0] // m)
     probe, nrm = points[::step], normals[::step]
     _, idx = tree.query(probe, k=k + 1)
     c = points[idx[:, 1:]].mean(axis=1)
