@@ -1,0 +1,44 @@
+"""Registration alone on simulated scans of a real test-ship hull (the KCS model OBJ).
+
+The scans of the KCS case of :mod:`.test_pipeline_real_hulls` (6 stations around the hull, 3 under the
+keel, 120 000 points per view, sigma = 0.3 mm, 1 % outliers, pose hints 2 degrees and
+20 mm off), registered by :func:`recon_core.registration.register_views` from the hints,
+without the rest of the pipeline (about 30 s against 130 s). A change to the joint
+refinement once registered this set 16.4 mm off (worst pair) while every other
+registration test passed; the surface bar of the pipeline test caught it only there.
+
+Fewer points per view are *not* representative: on the same stations, 60 000 points per
+view left the middle under-keel view 9.0 mm off and 30 000 three views 3-5 mm off,
+none failed or flagged weakly constrained (measured at f64c6ef).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from recon_core import synthetic as syn
+
+from .pipeline_helpers import under_keel_stations
+from .registration_helpers import all_pair_errors
+
+
+@pytest.mark.slow
+def test_kcs_hull_registers_from_rough_scan_poses_within_a_millimetre(shared_data):
+    """Worst pair error (the brief's bar, :func:`.registration_helpers.pair_error`) at
+    most 1.0 mm. Measured at f64c6ef: 0.735 mm (views 2 and 3, on one side of the 7.7 m
+    long model, against the middle under-keel view 7), no view failed or weak; through
+    the whole pipeline 0.74 mm."""
+    from recon_core.registration import register_views
+
+    V, F = syn.load_mesh(shared_data / "hull_kcs_model_obj/KCS_ship.obj", unit="m")
+    V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
+    stations = np.vstack([ring, under_keel_stations(V)])
+    scans = syn.simulate_scans(V, F, stations, points_per_view=120_000, noise_sigma_mm=0.3,
+                               outlier_fraction=0.01, seed=2, pose_hint_error=(2.0, 20.0))
+    views = [s.view for s in scans]
+    assert all(v.T_world_view_hint is not None for v in views)
+    res = register_views(views)
+    assert not res.failed, res.warnings
+    M = all_pair_errors([s.T_world_view for s in scans], res.T_world_view, views)
+    assert np.nanmax(M) <= 1.0, np.round(M, 2)
