@@ -90,13 +90,22 @@ def _tree_path(adj: dict[int, list[tuple[int, int]]], a: int, b: int) -> list[in
     return path
 
 
-def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0):
+def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0, members=None, placement=None):
     """The candidate that joins comp(i0) and comp(j0) in the best-supported placement.
 
     All candidates between the two components are grouped by the relative placement
     they imply (agreement within ``tol_mm`` on j0's probes); the placement with the
     largest summed overlap wins, and its best candidate becomes the tree edge. A single
     strong twin then loses to several consistent weaker pairs.
+
+    Several pairs can agree on a wrong placement too: the views of one side of a
+    near-symmetric hull all match the other side's views turned by 180 degrees (four
+    port-starboard pairs agree), while the right placement hangs on two keel pairs
+    whose slides along the hull differ. With ``placement(views, poses) -> float`` (the
+    support of a component: the share of each view's points lying on the others, see
+    :class:`.refine.Support`), up to ``MAX_PLACEMENTS`` distinct placements are scored
+    by the support of the joined component, and one beats the summed-overlap winner
+    only by more than 2 %.
     """
     ca, cb = comp[i0], comp[j0]
     group = []
@@ -111,15 +120,37 @@ def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0):
             M = invert_rigid(M)
         group.append((c, M))
     ref_pts = probes[j0] @ pose[j0][:3, :3].T + pose[j0][:3, 3]
-    best, best_score = group[0][0], -1.0
+    scored = []
     for c, M in group:
         score = sum(c2[0] for c2, M2 in group if _disagreement(M, M2, ref_pts) < tol_mm)
-        if score > best_score + 1e-12:
-            best, best_score = c, score
+        scored.append((score, c, M))
+    scored.sort(key=lambda s: -s[0])  # stable: ties keep the candidates' order
+    best = scored[0][1]
+    if placement is None or members is None:
+        return best
+    distinct: list[tuple[float, tuple, np.ndarray]] = []
+    for sc, c, M in scored:
+        if all(_disagreement(M, M2, ref_pts) >= tol_mm for _, _, M2 in distinct):
+            distinct.append((sc, c, M))
+        if len(distinct) == MAX_PLACEMENTS:
+            break
+    if len(distinct) < 2:
+        return best
+    views = members[ca] + members[cb]
+    best_s = None
+    for k, (_, c, M) in enumerate(distinct):
+        poses = [pose[v] for v in members[ca]] + [M @ pose[v] for v in members[cb]]
+        s = float(placement(views, poses))
+        if best_s is None or s > best_s * 1.02 + 1e-9:
+            best, best_s = c, s
     return best
 
 
-def _greedy(n, cands, probes, tol_mm, banned):
+#: distinct placements of a join scored by support (:func:`_vote`)
+MAX_PLACEMENTS = 3
+
+
+def _greedy(n, cands, probes, tol_mm, banned, placement=None):
     comp = list(range(n))
     members = {k: [k] for k in range(n)}
     pose = [np.eye(4) for _ in range(n)]
@@ -134,7 +165,8 @@ def _greedy(n, cands, probes, tol_mm, banned):
         if (i, j) in done or (i, j, h) in banned:
             continue
         if comp[i] != comp[j]:
-            ov, i, j, h, T, info = _vote(cands, comp, pose, probes, tol_mm, banned, done, i, j)
+            ov, i, j, h, T, info = _vote(cands, comp, pose, probes, tol_mm, banned, done, i, j,
+                                         members, placement)
             ci, cj = comp[i], comp[j]
             M = pose[i] @ T @ invert_rigid(pose[j])
             for k in members[cj]:
@@ -166,6 +198,7 @@ def select_edges(
     tol_mm: float,
     rounds: int = 4,
     banned: set[tuple[int, int, int]] | None = None,
+    placement=None,
 ) -> GraphSelection:
     """Consistent spanning forest and loop closures, see the module docstring.
 
@@ -176,12 +209,14 @@ def select_edges(
         probes: per view (P, 3) points in its own frame used to measure disagreement.
         tol_mm: a loop closure is consistent when it moves the probes less than this.
         rounds: rounds of the cycle vote (step 3); 0: the greedy forest as it is.
+        placement: optional support of a component, ``placement(views, poses)``, that
+            decides between distinct placements of a join (:func:`_vote`).
     """
     cands = sorted(candidates, key=lambda c: -c[0])
     banned = set() if banned is None else set(banned)
     for _ in range(max(rounds, 1)):
         comp, pose, edges, rejected, adj, tree_ids, loops, ends = _greedy(
-            n_views, cands, probes, tol_mm, banned
+            n_views, cands, probes, tol_mm, banned, placement
         )
         tree_adj = {u: [(v, e) for v, e in lst if edges[e].tree] for u, lst in adj.items()}
         bad = np.zeros(len(edges))
@@ -230,6 +265,7 @@ def search_configurations(
     support,
     max_rounds: int = 4,
     exhaustive_up_to: int = 7,
+    placement=None,
 ) -> list[tuple[float, GraphSelection]]:
     """Cycle-consistent selections by *support*, best first (see below).
 
@@ -253,14 +289,14 @@ def search_configurations(
     a hull hang on several tree edges, no single split moves them together). The best
     move is kept while it raises the support by more than 2 %.
     """
-    best = select_edges(n_views, candidates, probes, tol_mm)
+    best = select_edges(n_views, candidates, probes, tol_mm, placement=placement)
     best_s = float(support(best))
     seen: list[tuple[float, GraphSelection]] = [(best_s, best)]
     # the forest before the cycle vote: the vote counts loops, not their quality, and
     # two loose hypotheses that agree on a wrong placement can ban the one right link
     # (the sparse propeller: a RANSAC match of quality 0.40 whose loop closes, banned by
     # two principal-axes / FGR hypotheses of quality 0.10); support decides between them
-    plain = select_edges(n_views, candidates, probes, tol_mm, rounds=0)
+    plain = select_edges(n_views, candidates, probes, tol_mm, rounds=0, placement=placement)
     plain_s = float(support(plain))
     seen.append((plain_s, plain))
     if plain_s > best_s * 1.02 + 1e-9:
@@ -284,7 +320,8 @@ def search_configurations(
                     forbid.add((i, j, h))
             if not forbid:
                 continue
-            sel = select_edges(n_views, candidates, probes, tol_mm, banned=banned | forbid)
+            sel = select_edges(n_views, candidates, probes, tol_mm, banned=banned | forbid,
+                               placement=placement)
             s = float(support(sel))
             seen.append((s, sel))
             if s > best_s * 1.02 + 1e-9 and (round_best is None or s > round_best[0]):

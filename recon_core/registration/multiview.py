@@ -103,7 +103,8 @@ def solve_multiview(
     vf = max(p.voxels_mm[-1] for p in prepared)
     probes = [probe(p) for p in prepared]
     support = Support(prepared, v0)
-    configs = search_configurations(n_views, cands, probes, 2.0 * v0, support)[:2]
+    configs = search_configurations(n_views, cands, probes, 2.0 * v0, support,
+                                    placement=support.placement)[:2]
     t1 = time.perf_counter()
     inlier_mm = 2.5 * float(np.median([p.noise_mm for p in prepared]))
     best = None

@@ -235,6 +235,12 @@ def _dedup(scored: list, pts: np.ndarray, tol_mm: float) -> list:
 #: smooth hulls: 2 % correct matches, against 6-37 % on the bunny's pairs)
 QUALITY_TRIGGER = 0.3
 
+#: fallback hypotheses (FGR and 48 principal-axes ones) left after the screening: the
+#: screen ranks by inlier share, which a near-symmetric hull's twin wins (it overlaps
+#: more); on the 5-view Wigley hull with a fuller bow (``asymmetry`` 0.2) the right
+#: side-keel matches ranked 6th-9th and were lost with 5
+FALLBACK_SCREEN = 10
+
 
 def _hypotheses(a: PreparedView, b: PreparedView, n_samples: int, top_k: int,
                 seed: int) -> list[tuple[np.ndarray, str]]:
@@ -333,7 +339,8 @@ def register_pair(
         # principal-axes hypotheses, screen and verify them too
         extra = _fallback_hypotheses(a, b, use_fgr, use_pca, seed)
         n_tried += len(extra)
-        extra = _screen(a, b, extra, tree0, screen) if len(extra) > screen else extra
+        n_fb = max(screen, FALLBACK_SCREEN)
+        extra = _screen(a, b, extra, tree0, n_fb) if len(extra) > n_fb else extra
         scored = sorted(scored + _verify_level(a, b, 0, extra, noise, method, kernel, tree0),
                         key=lambda s: -s[0])
     if not scored:

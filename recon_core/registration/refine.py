@@ -63,17 +63,23 @@ class Support:
 
     def __call__(self, sel: GraphSelection) -> float:
         total = 0.0
-        for k, pk in enumerate(self.p):
-            c = sel.component[k]
-            if c < 0:
-                continue
+        for c in set(int(x) for x in sel.component if x >= 0):
+            views = [int(k) for k in np.flatnonzero(sel.component == c)]
+            total += self.placement(views, [sel.T_root_view[k] for k in views])
+        return total
+
+    def placement(self, views: list[int], poses: list[np.ndarray]) -> float:
+        """Support of one component: ``views`` at ``poses`` (one frame)."""
+        total = 0.0
+        for a, k in enumerate(views):
+            pk = self.p[k]
             ii = self.probe_idx[k]
             pts, nrm = pk.points[-1][ii], pk.normals[-1][ii]
             on = np.zeros(ii.size, dtype=bool)
-            for m in np.flatnonzero(sel.component == c):
+            for b, m in enumerate(views):
                 if m == k:
                     continue
-                D = invert_rigid(sel.T_root_view[m]) @ sel.T_root_view[k]
+                D = invert_rigid(poses[b]) @ poses[a]
                 q = pts @ D[:3, :3].T + D[:3, 3]
                 d, idx = self.trees[m].query(q, k=1, distance_upper_bound=2.0 * self.v0)
                 ok = np.isfinite(d)

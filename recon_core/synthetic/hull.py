@@ -8,6 +8,11 @@ Frame (the ship frame, also the world frame of :func:`hull_scan_setup`): x along
 ship with the bow at +x, y to port, z up, z = 0 the waterline, the keel at z = -T,
 midship at the origin. Millimetres.
 
+``asymmetry`` c (default 0, the classic hull) multiplies the half-breadth by
+``1 + c * 2x/L``: a fuller bow for c > 0 and a finer stern, so the hull is no longer
+symmetric under a half turn about the vertical (real hulls are not; the classic Wigley
+hull is, and any layout whose views could swap ends is then truly ambiguous).
+
 Above the waterline the optional freeboard extrudes the waterline vertically up to
 z = freeboard (as the OpenFOAM Wigley STL in ``shared/data/hull_wigley_openfoam`` does);
 there is no deck lid, so the mesh is an open shell.
@@ -22,7 +27,10 @@ import numpy as np
 from ..errors import ParameterError
 
 
-def _check_dims(length_mm: float, beam_mm: float, draft_mm: float, freeboard_mm: float = 0.0):
+def _check_dims(length_mm: float, beam_mm: float, draft_mm: float, freeboard_mm: float = 0.0,
+                asymmetry: float = 0.0):
+    if not np.isfinite(asymmetry) or abs(asymmetry) >= 1.0:
+        raise ParameterError(f"Wigley hull: asymmetry must lie in (-1, 1), got {asymmetry!r}")
     vals = {"length_mm": length_mm, "beam_mm": beam_mm, "draft_mm": draft_mm}
     for name, v in vals.items():
         if not np.isfinite(v) or v <= 0:
@@ -37,18 +45,20 @@ def wigley_half_breadth(
     length_mm: float = 4000.0,
     beam_mm: float = 400.0,
     draft_mm: float = 250.0,
+    asymmetry: float = 0.0,
 ) -> np.ndarray:
     """Analytic Wigley half-breadth y(x, z) >= 0 in mm (vectorised, broadcasting).
 
-    ``y = B/2 (1 - (2x/L)^2)(1 - (z/T)^2)`` inside the hull's domain
+    ``y = B/2 (1 - (2x/L)^2)(1 - (z/T)^2)(1 + c 2x/L)`` (c = ``asymmetry``) inside the hull's domain
     ``|x| <= L/2, -T <= z <= 0``; 0 outside it in x or below the keel. Above the
     waterline (z > 0) the formula is not defined; we return the waterline value
     ``y(x, 0)`` (vertical sides, as the freeboard of :func:`wigley_hull_mesh`).
     """
-    _check_dims(length_mm, beam_mm, draft_mm)
+    _check_dims(length_mm, beam_mm, draft_mm, asymmetry=asymmetry)
     x = np.asarray(x, dtype=np.float64)
     z = np.asarray(z, dtype=np.float64)
-    fx = 1.0 - (2.0 * x / length_mm) ** 2
+    xi = 2.0 * x / length_mm
+    fx = (1.0 - xi**2) * (1.0 + asymmetry * xi)
     zc = np.minimum(z, 0.0)
     fz = 1.0 - (zc / draft_mm) ** 2
     y = 0.5 * beam_mm * np.clip(fx, 0.0, None) * np.clip(fz, 0.0, None)
@@ -83,6 +93,7 @@ def wigley_hull_mesh(
     freeboard_mm: float = 0.0,
     n_x: int = 401,
     n_z: int = 61,
+    asymmetry: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Triangle mesh of both sides of the Wigley hull.
 
@@ -97,7 +108,7 @@ def wigley_hull_mesh(
     Returns:
         vertices (V, 3) float64 mm, triangles (F, 3) int64.
     """
-    _check_dims(length_mm, beam_mm, draft_mm, freeboard_mm)
+    _check_dims(length_mm, beam_mm, draft_mm, freeboard_mm, asymmetry)
     if int(n_x) < 3 or int(n_z) < 2:
         raise ParameterError(f"Wigley mesh needs n_x >= 3 and n_z >= 2, got {n_x}, {n_z}")
     n_x, n_z = int(n_x), int(n_z)
@@ -108,7 +119,7 @@ def wigley_hull_mesh(
         n_fb = max(1, int(np.ceil(freeboard_mm / dz)))
         zs = np.concatenate([zs, np.linspace(0.0, freeboard_mm, n_fb + 1)[1:]])
     X, Z = np.meshgrid(xs, zs, indexing="ij")  # (n_x, n_zt)
-    Y = wigley_half_breadth(X, Z, length_mm, beam_mm, draft_mm)
+    Y = wigley_half_breadth(X, Z, length_mm, beam_mm, draft_mm, asymmetry)
     # Exact zeros on the centre plane (the keel row and the end columns).
     Y[0, :] = Y[-1, :] = 0.0
     Y[:, 0] = 0.0
@@ -149,24 +160,28 @@ class WigleySurface:
     beam_mm: float = 400.0
     draft_mm: float = 250.0
     freeboard_mm: float = 0.0
+    asymmetry: float = 0.0
 
     def __post_init__(self) -> None:
-        _check_dims(self.length_mm, self.beam_mm, self.draft_mm, self.freeboard_mm)
+        _check_dims(self.length_mm, self.beam_mm, self.draft_mm, self.freeboard_mm, self.asymmetry)
 
     def residual(self, points: np.ndarray) -> np.ndarray:
         """(N,) ``|y| - h(x, z)`` in mm for (N, 3) points."""
         p = np.asarray(points, dtype=np.float64)
-        h = wigley_half_breadth(p[:, 0], p[:, 2], self.length_mm, self.beam_mm, self.draft_mm)
+        h = wigley_half_breadth(p[:, 0], p[:, 2], self.length_mm, self.beam_mm, self.draft_mm,
+                                self.asymmetry)
         return np.abs(p[:, 1]) - h
 
     def gradient(self, points: np.ndarray) -> np.ndarray:
         """(N, 3) gradient of :meth:`residual` (outward normal direction, unnormalised)."""
         p = np.asarray(points, dtype=np.float64)
-        L, B, T = self.length_mm, self.beam_mm, self.draft_mm
+        L, B, T, c = self.length_mm, self.beam_mm, self.draft_mm, self.asymmetry
         x, z = p[:, 0], np.minimum(p[:, 2], 0.0)
-        fx = 1.0 - (2.0 * x / L) ** 2
+        xi = 2.0 * x / L
+        fx = (1.0 - xi**2) * (1.0 + c * xi)
         fz = 1.0 - (z / T) ** 2
-        dh_dx = 0.5 * B * (-8.0 * x / L**2) * fz
+        dfx_dx = (2.0 / L) * (-2.0 * xi * (1.0 + c * xi) + c * (1.0 - xi**2))
+        dh_dx = 0.5 * B * dfx_dx * fz
         dh_dz = np.where(p[:, 2] < 0.0, 0.5 * B * fx * (-2.0 * z / T**2), 0.0)
         sy = np.where(p[:, 1] >= 0.0, 1.0, -1.0)
         return np.stack([-dh_dx, sy, -dh_dz], 1)

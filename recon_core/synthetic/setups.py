@@ -64,6 +64,7 @@ def hull_scan_setup(
     keel_clearance_mm: float = 600.0,
     n_x: int = 401,
     n_z: int = 61,
+    asymmetry: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The Wigley hull in a dry dock and stations around and under it.
 
@@ -83,7 +84,7 @@ def hull_scan_setup(
         raise ParameterError(f"hull_scan_setup needs n_views >= 3, got {n_views}")
     if not distance_mm > 0 or not keel_clearance_mm > 0:
         raise ParameterError("distance_mm and keel_clearance_mm must be positive")
-    V, F = wigley_hull_mesh(length_mm, beam_mm, draft_mm, freeboard_mm, n_x, n_z)
+    V, F = wigley_hull_mesh(length_mm, beam_mm, draft_mm, freeboard_mm, n_x, n_z, asymmetry)
     z_low = -draft_mm - 0.5 * keel_clearance_mm
     ring = _ellipse_stations(
         np.zeros(3), 0.5 * length_mm + distance_mm, 0.5 * beam_mm + distance_mm,

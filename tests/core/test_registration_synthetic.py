@@ -143,7 +143,10 @@ def test_hull_multiview_flags_the_views_on_the_keel_strips(hull_scans, hull_mult
     "line searches along the 2-6 softest joint modes, a finite-difference gradient in them, or "
     "Powell (400 evaluations) gain 5-20 mm per round (148 -> 106 mm in 4 rounds, ~7 s each); "
     "and 12 joint steps started at the true poses drift to 2.4 mm worst (the objective's own "
-    "minimum is off the truth here)",
+    "minimum is off the truth here). 2026-12-22, with the joins scored by support: worst "
+    "131 mm. Started at the true poses, noise-free, the joint step stays within 0.07 mm on a "
+    "6-view layout (two keel stations); with sigma 0.5 and 1 % outliers it walks 1.2 mm in 12 "
+    "steps, unconverged: the noise, not the geometry, sets the slide here",
     strict=False,
 )
 def test_hull_multiview_within_0_2_mm(hull_scans, hull_multiview):
@@ -152,6 +155,52 @@ def test_hull_multiview_within_0_2_mm(hull_scans, hull_multiview):
     res = hull_multiview
     assert not res.failed
     M = all_pair_errors(truth, res.T_world_view, views)
+    assert np.nanmax(M) <= 0.2, f"worst {np.nanmax(M):.3f} mm"
+
+
+@pytest.fixture(scope="module")
+def near_symmetric_hull():
+    """The same five stations round the Wigley hull with a fuller bow (``asymmetry`` 0.2,
+    half-breadth times 1 + 0.2 * 2x/L): its half-turn twin fits the other side's views
+    only roughly, as on a real hull, where the classic hull's twin is exact."""
+    V, F, S = hull_scan_setup(n_views=5, seed=0, asymmetry=0.2)
+    scans = simulate_scans(V, F, S, points_per_view=100_000, noise_sigma_mm=0.5,
+                           outlier_fraction=0.01, seed=0, random_frames=True,
+                           surface=WigleySurface(asymmetry=0.2))
+    views = [s.view for s in scans]
+    res = register_views(views)
+    return res, all_pair_errors([s.T_world_view for s in scans], res.T_world_view, views)
+
+
+@pytest.mark.slow
+def test_near_symmetric_hull_rejects_the_twin_and_flags_what_slides(near_symmetric_hull):
+    """No silent twin: the starboard views land on their own side, and every view that
+    slid along the hull is flagged.
+
+    Measured: worst pair 18.2 mm (port pair 0.05 mm, starboard pair 0.21 mm, the
+    starboard pair and the keel view 6.6-18 mm along the hull, all three flagged). Before
+    the join placements were scored by support (graph._vote) and the fallback screen
+    widened (pairwise.FALLBACK_SCREEN), the starboard pair sat on the twin side, 4455 mm
+    off, in a merge that flagged only the keel view: the four port-starboard twin pairs
+    outvoted the two keel links, and the right port-keel matches were screened out.
+    """
+    res, M = near_symmetric_hull
+    assert not res.failed
+    assert np.nanmax(M) <= 30.0, f"worst {np.nanmax(M):.1f} mm"
+    ref = res.reference
+    for k, v in enumerate(res.views):
+        off = max(M[ref, k], M[k, ref]) if k != ref else 0.0
+        assert off <= 1.0 or v.weakly_constrained, (v.name, off)
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    reason="the same keel-strip slide as on the classic hull: started at the true poses the "
+    "joint step ends 3.7 mm off (worst pair) on this layout; from scratch 18.2 mm",
+    strict=False,
+)
+def test_near_symmetric_hull_within_0_2_mm(near_symmetric_hull):
+    _, M = near_symmetric_hull
     assert np.nanmax(M) <= 0.2, f"worst {np.nanmax(M):.3f} mm"
 
 

@@ -157,3 +157,27 @@ def test_hull_setup_stations_depend_on_the_seed_only_a_little():
     assert f.shape == (4, 3) and f[0, 2] == pytest.approx(100.0 - 0.4 * T, abs=0.05 * T)
     with pytest.raises(ParameterError):
         hull_scan_setup(n_views=2)
+
+
+def test_asymmetric_hull_has_a_fuller_bow_and_an_exact_gradient():
+    c = 0.2
+    # y = 200 (1 - 0.25)(1 + 0.2 * 0.5)(1 - 0.25) at x = +1000, (1 - 0.2 * 0.5) at -1000
+    assert wigley_half_breadth(1000.0, -125.0, asymmetry=c) == pytest.approx(112.5 * 1.1)
+    assert wigley_half_breadth(-1000.0, -125.0, asymmetry=c) == pytest.approx(112.5 * 0.9)
+    assert wigley_half_breadth(0.0, 0.0, asymmetry=c) == pytest.approx(B / 2)
+    with pytest.raises(ParameterError, match="asymmetry"):
+        WigleySurface(asymmetry=1.0)
+    V, F = wigley_hull_mesh(n_x=101, n_z=21, asymmetry=c)
+    surf = WigleySurface(asymmetry=c)
+    assert np.max(np.abs(surf.residual(V))) <= 1e-9
+    # the analytic gradient against central differences, off the centre plane
+    rng = np.random.default_rng(0)
+    p = np.stack([rng.uniform(-1900, 1900, 50), rng.uniform(20, 150, 50) * rng.choice([-1, 1], 50),
+                  rng.uniform(-240, -10, 50)], 1)
+    h = 1e-4
+    num = np.stack([(surf.residual(p + h * e) - surf.residual(p - h * e)) / (2 * h)
+                    for e in np.eye(3)], 1)
+    np.testing.assert_allclose(surf.gradient(p), num, atol=1e-6)
+    # no longer the same under a half turn about the vertical (x, y) -> (-x, -y)
+    turned = V * np.array([-1.0, -1.0, 1.0])
+    assert np.percentile(np.abs(surf.residual(turned)), 90) > 5.0
