@@ -91,3 +91,8 @@ class RegistrationParams(BaseModel):
         30, ge=2, le=1000, description="up to this many views every pair is tried"
     )
     seed: int = Field(0, description="seed of the random sampling (results are reproducible)")
+    threads: int = Field(
+        0, ge=0, le=256,
+        description="threads for the per-view and per-pair work of one call (0: one per core; "
+        "results do not depend on it)",
+    )

@@ -33,6 +33,7 @@ from .confidence import pair_confidence, view_constraints
 from .features import PreparedView, choose_voxel_sizes, prepare_view
 from .graph import GraphSelection, _disagreement, search_configurations
 from .pairwise import PairResult, register_pair
+from .parallel import map_ordered
 from .posegraph import optimise_pose_graph
 from .refine import Support, finish_selection, probe, start_selection
 from .results import MultiViewResult, PairRegistration, ViewRegistration
@@ -262,20 +263,25 @@ def register_views(
     report_progress(progress, 0.0, "choosing voxel sizes")
     coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points)
     prepared = []
-    for k, v in enumerate(views):
-        prepared.append(prepare_view(v, coarse, fine, prm.n_levels))
-        report_progress(progress, 0.15 * (k + 1) / len(views), f"prepared view {v.name!r}")
+    for k, p in enumerate(map_ordered(lambda v: prepare_view(v, coarse, fine, prm.n_levels),
+                                      views, prm.threads)):
+        prepared.append(p)
+        report_progress(progress, 0.15 * (k + 1) / len(views), f"prepared view {p.name!r}")
     t1 = time.perf_counter()
     hints = None
     if prm.use_hints == "auto" and all(v.T_world_view_hint is not None for v in views):
         hints = [np.asarray(v.T_world_view_hint, dtype=np.float64) for v in views]
     pairs = candidate_pairs(prepared, hints, prm.max_views_all_pairs)
-    results = []
-    for n, (i, j) in enumerate(pairs):
+    def one_pair(n_ij: tuple[int, tuple[int, int]]) -> PairResult:
+        n, (i, j) = n_ij
         T0 = invert_rigid(hints[i]) @ hints[j] if hints is not None else None
-        results.append(register_candidate_pair(prepared[i], prepared[j], T0, i, j, prm, n))
+        return register_candidate_pair(prepared[i], prepared[j], T0, i, j, prm, n)
+
+    results = []
+    for n, res in enumerate(map_ordered(one_pair, enumerate(pairs), prm.threads)):
+        results.append(res)
         report_progress(progress, 0.15 + 0.6 * (n + 1) / len(pairs),
-                        f"registered pair {i}-{j} ({n + 1}/{len(pairs)})")
+                        f"registered pair {res.i}-{res.j} ({n + 1}/{len(pairs)})")
     t2 = time.perf_counter()
 
     def sub_progress(f: float, msg: str) -> bool | None:

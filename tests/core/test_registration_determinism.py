@@ -9,6 +9,7 @@ from __future__ import annotations
 import subprocess
 import sys
 import textwrap
+import time
 import warnings
 
 import numpy as np
@@ -67,6 +68,34 @@ def test_registration_is_bit_identical_in_two_processes(monkeypatch, tmp_path):
                    capture_output=True, timeout=300)
     T_there = np.load(f)
     np.testing.assert_array_equal(T_here, T_there)
+
+
+def test_registration_does_not_depend_on_the_thread_count():
+    from recon_core.params.registration import RegistrationParams
+
+    views = _views()
+    one = register_views(views, RegistrationParams(threads=1))
+    many = register_views(views, RegistrationParams(threads=3))
+    np.testing.assert_array_equal(np.array(one.T_world_view), np.array(many.T_world_view))
+    assert [(p.i, p.j, p.overlap) for p in one.pairs] == [(p.i, p.j, p.overlap) for p in many.pairs]
+
+
+def test_a_cancelled_run_stops_its_threads_early():
+    from recon_core.registration.parallel import map_ordered
+
+    started = []
+
+    def unit(k):
+        started.append(k)
+        time.sleep(0.01)
+        return k
+
+    out = map_ordered(unit, range(100), 2)
+    assert next(out) == 0
+    out.close()  # the caller stops (a progress callback raised)
+    n = len(started)
+    assert n < 100, "units not yet started must be cancelled"
+    assert list(map_ordered(lambda k: k * k, range(5), 4)) == [0, 1, 4, 9, 16]
 
 
 def test_ransac_stop_never_divides_by_zero():
