@@ -314,7 +314,7 @@ def surface_from_geomdl(surf) -> SurfaceArrays:
 
 def surface_to_geomdl(arr: SurfaceArrays):
     """A ``geomdl`` surface (NURBS if ``weights`` is set, else BSpline)."""
-    from geomdl import BSpline, NURBS
+    from geomdl import NURBS, BSpline
 
     nu, nv, _ = arr.ctrl.shape
     surf = NURBS.Surface() if arr.weights is not None else BSpline.Surface()
@@ -346,7 +346,7 @@ def curve_from_geomdl(curve) -> CurveArrays:
 
 
 def curve_to_geomdl(arr: CurveArrays):
-    from geomdl import BSpline, NURBS
+    from geomdl import NURBS, BSpline
 
     curve = NURBS.Curve() if arr.weights is not None else BSpline.Curve()
     curve.degree = arr.degree

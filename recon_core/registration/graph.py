@@ -138,7 +138,7 @@ def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0, members=None,
         return best
     views = members[ca] + members[cb]
     best_s = None
-    for k, (_, c, M) in enumerate(distinct):
+    for _, c, M in distinct:
         poses = [pose[v] for v in members[ca]] + [M @ pose[v] for v in members[cb]]
         s = float(placement(views, poses))
         if best_s is None or s > best_s * 1.02 + 1e-9:

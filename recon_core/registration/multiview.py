@@ -278,10 +278,10 @@ def register_views(
         return register_candidate_pair(prepared[i], prepared[j], T0, i, j, prm, n)
 
     results = []
-    for n, res in enumerate(map_ordered(one_pair, enumerate(pairs), prm.threads)):
-        results.append(res)
+    for n, pr in enumerate(map_ordered(one_pair, enumerate(pairs), prm.threads)):
+        results.append(pr)
         report_progress(progress, 0.15 + 0.6 * (n + 1) / len(pairs),
-                        f"registered pair {res.i}-{res.j} ({n + 1}/{len(pairs)})")
+                        f"registered pair {pr.i}-{pr.j} ({n + 1}/{len(pairs)})")
     t2 = time.perf_counter()
 
     def sub_progress(f: float, msg: str) -> bool | None:
