@@ -35,7 +35,7 @@ from .graph import GraphSelection, _disagreement, search_configurations
 from .pairwise import PairResult, register_pair
 from .parallel import map_ordered
 from .posegraph import optimise_pose_graph
-from .refine import Support, finish_selection, probe, start_selection
+from .refine import Support, finish_selection, main_component, probe, start_selection
 from .results import MultiViewResult, PairRegistration, ViewRegistration
 
 
@@ -177,16 +177,13 @@ def _pose_graph_moves(sel: GraphSelection, probes: list[np.ndarray], v0: float,
     its reference view. Run here in the selection's root frame (the pose graph's
     residuals do not depend on the world frame)."""
     labels = sel.component
-    comps = [int(c) for c in np.unique(labels) if c >= 0]
-    if not comps:
-        return False
-    main = max(comps, key=lambda c: (int(np.sum(labels == c)), -int(np.flatnonzero(labels == c)[0])))
-    members = [int(k) for k in np.flatnonzero(labels == main)]
+    members = main_component(labels)
     if len(members) <= 2:  # start_selection runs no pose graph then
         return False
     ref = members[0]
     T = list(sel.T_root_view)
-    T2 = optimise_pose_graph(T, [e for e in sel.edges if labels[e.i] == main], ref, 2.0 * v0)
+    T2 = optimise_pose_graph(T, [e for e in sel.edges if labels[e.i] == labels[ref]], ref,
+                             2.0 * v0)
     A, B = invert_rigid(T[ref]), invert_rigid(T2[ref])
     return any(_disagreement(A @ T[k], B @ T2[k], probes[k]) >= tol_mm for k in members)
 

@@ -239,6 +239,16 @@ class Start:
         return float(np.sum(self.jr.view_fitness[self.members]))
 
 
+def main_component(labels: np.ndarray) -> list[int]:
+    """The views of the component with most views (ties: the one holding the lowest view
+    index), ascending; [] when no view is linked (labels all -1)."""
+    comps = [int(c) for c in np.unique(labels) if c >= 0]
+    if not comps:
+        return []
+    main = max(comps, key=lambda c: (int(np.sum(labels == c)), -int(np.flatnonzero(labels == c)[0])))
+    return [int(k) for k in np.flatnonzero(labels == main)]
+
+
 def start_selection(sel: GraphSelection, prepared, prm, hints, v0, vf, inlier_mm) -> Start:
     """Step 1 and pass 1 of step 2 for one selection (cheap: compare selections by it).
 
@@ -247,12 +257,10 @@ def start_selection(sel: GraphSelection, prepared, prm, hints, v0, vf, inlier_mm
     """
     n_views = len(prepared)
     labels = sel.component
-    comps = [c for c in np.unique(labels) if c >= 0]
-    if not comps:
+    members = main_component(labels)
+    if not members:
         raise RegistrationError("no pair of views has a verified overlap: nothing registers")
-    sizes = {c: int(np.sum(labels == c)) for c in comps}
-    main = max(comps, key=lambda c: (sizes[c], -int(np.flatnonzero(labels == c)[0])))
-    members = [int(k) for k in np.flatnonzero(labels == main)]
+    main = labels[members[0]]
     ref = members[0]
     base = np.asarray(hints[ref], dtype=np.float64) if hints is not None else np.eye(4)
     inv_root_ref = invert_rigid(sel.T_root_view[ref])
