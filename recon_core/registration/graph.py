@@ -90,7 +90,7 @@ def _tree_path(adj: dict[int, list[tuple[int, int]]], a: int, b: int) -> list[in
     return path
 
 
-def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0, members=None, placement=None):
+def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0, members, placement=None):
     """The candidate that joins comp(i0) and comp(j0) in the best-supported placement.
 
     All candidates between the two components are grouped by the relative placement
@@ -126,7 +126,7 @@ def _vote(cands, comp, pose, probes, tol_mm, banned, done, i0, j0, members=None,
         scored.append((score, c, M))
     scored.sort(key=lambda s: -s[0])  # stable: ties keep the candidates' order
     best = scored[0][1]
-    if placement is None or members is None:
+    if placement is None:
         return best
     distinct: list[tuple[float, tuple, np.ndarray]] = []
     for sc, c, M in scored:

@@ -31,11 +31,10 @@ from ..params.registration import RegistrationParams
 from ..types import ProgressFn, View, invert_rigid, report_progress, transform_points
 from .confidence import pair_confidence, view_constraints
 from .features import PreparedView, choose_voxel_sizes, prepare_view
-from .graph import GraphSelection, _disagreement, search_configurations
+from .graph import search_configurations
 from .pairwise import PairResult, register_pair
 from .parallel import map_ordered
-from .posegraph import optimise_pose_graph
-from .refine import Support, finish_selection, main_component, probe, start_selection
+from .refine import Support, finish_selection, probe, start_selection
 from .results import MultiViewResult, PairRegistration, ViewRegistration
 
 
@@ -111,8 +110,7 @@ def solve_multiview(
     inlier_mm = 2.5 * float(np.median([p.noise_mm for p in prepared]))
     best = None
     for k_cfg, (_, sel) in enumerate(configs):  # the selections compared after pass 1
-        for p_start in _start_params(prm, hints, sel, probes, v0, vf):
-            st = start_selection(sel, prepared, p_start, hints, v0, vf, inlier_mm)
+        for st in start_selection(sel, prepared, prm, hints, v0, vf, inlier_mm):
             if best is None or st.score > best.score * 1.01:
                 best = st
         report_progress(progress, 0.5 * (k_cfg + 1) / len(configs), "joint refinement")
@@ -147,45 +145,6 @@ def solve_multiview(
     timings = {"graph_s": t1 - t0, "refine_s": t3 - t1}
     return MultiViewResult(tuple(views_out), tuple(pairs_out), ref, tuple(warnings), timings,
                            (v0, vf))
-
-
-def _start_params(prm: RegistrationParams, hints: list[np.ndarray] | None,
-                  sel: GraphSelection, probes: list[np.ndarray], v0: float,
-                  tol_mm: float) -> list[RegistrationParams]:
-    """The parameters a selection is started with (its poses, then pass 1).
-
-    With pose hints, the selection's tree composed as it is competes with the pose
-    graph's poses (:func:`.refine.start_selection`) by the same pass-1 score as the
-    selections, unless the pose graph moves no view by ``tol_mm`` or more. The pairs
-    then started at the hints and the composed tree lies in the joint step's basin; the
-    pose graph, weighted by pair information that leaves a propeller blade's screw
-    motion nearly free, can move views far along it (the sparse posed demo, seed 0:
-    composed 3.8 mm worst pair, after the pose graph 23.6 mm, left 19.6 mm off by the
-    joint step; pass-1 scores 3.40 composed against 1.75). Without hints the pose graph
-    alone: there the composed tree scored the same on the right placements, and higher
-    on a wrong one (3.63 against 2.25 on a 242 mm blade twin of the sparse set, seed 1).
-    """
-    if hints is None or not prm.pose_graph or not _pose_graph_moves(sel, probes, v0, tol_mm):
-        return [prm]
-    return [prm, prm.model_copy(update={"pose_graph": False})]
-
-
-def _pose_graph_moves(sel: GraphSelection, probes: list[np.ndarray], v0: float,
-                      tol_mm: float) -> bool:
-    """Whether :func:`.refine.start_selection`'s pose graph moves a view of the main
-    component (most views; ties to the lowest index) by ``tol_mm`` or more relative to
-    its reference view. Run here in the selection's root frame (the pose graph's
-    residuals do not depend on the world frame)."""
-    labels = sel.component
-    members = main_component(labels)
-    if len(members) <= 2:  # start_selection runs no pose graph then
-        return False
-    ref = members[0]
-    T = list(sel.T_root_view)
-    T2 = optimise_pose_graph(T, [e for e in sel.edges if labels[e.i] == labels[ref]], ref,
-                             2.0 * v0)
-    A, B = invert_rigid(T[ref]), invert_rigid(T2[ref])
-    return any(_disagreement(A @ T[k], B @ T2[k], probes[k]) >= tol_mm for k in members)
 
 
 def _adjoint(T: np.ndarray) -> np.ndarray:

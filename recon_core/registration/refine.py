@@ -33,7 +33,7 @@ from scipy.spatial import cKDTree
 from ..errors import RegistrationError
 from ..types import invert_rigid, transform_points
 from .features import PreparedView
-from .graph import GraphSelection
+from .graph import GraphSelection, _disagreement
 from .joint import JointResult, joint_refine
 from .posegraph import optimise_pose_graph
 from .verify import normals_agree
@@ -42,10 +42,15 @@ from .verify import normals_agree
 MIN_SIGNED_CORR = 50
 
 
+def probe_index(p: PreparedView, m: int = 300) -> np.ndarray:
+    """Indices of about m fine points of a view, evenly strided (in scan / voxel order)."""
+    n = p.points[-1].shape[0]
+    return np.arange(0, n, max(1, n // m))
+
+
 def probe(p: PreparedView, m: int = 300) -> np.ndarray:
-    """About m fine points of a view, evenly strided (in scan / voxel order)."""
-    pts = p.points[-1]
-    return pts[:: max(1, pts.shape[0] // m)]
+    """About m fine points of a view (:func:`probe_index`)."""
+    return p.points[-1][probe_index(p, m)]
 
 
 class Support:
@@ -58,8 +63,7 @@ class Support:
         self.p = prepared
         self.v0 = v0
         self.trees = [cKDTree(p.points[-1]) for p in prepared]
-        self.probe_idx = [np.arange(0, p.points[-1].shape[0], max(1, p.points[-1].shape[0] // 300))
-                          for p in prepared]
+        self.probe_idx = [probe_index(p) for p in prepared]
 
     def __call__(self, sel: GraphSelection) -> float:
         total = 0.0
@@ -249,8 +253,20 @@ def main_component(labels: np.ndarray) -> list[int]:
     return [int(k) for k in np.flatnonzero(labels == main)]
 
 
-def start_selection(sel: GraphSelection, prepared, prm, hints, v0, vf, inlier_mm) -> Start:
+def start_selection(sel: GraphSelection, prepared, prm, hints, v0, vf,
+                    inlier_mm) -> list[Start]:
     """Step 1 and pass 1 of step 2 for one selection (cheap: compare selections by it).
+
+    Returns the starts to compare by :attr:`Start.score`, the pose graph's first. With
+    pose hints, when the pose graph moves a view of the main component by a fine voxel
+    (``vf``) or more, the tree as composed is started too: the pairs then started at the
+    hints and the composed tree lies in the joint step's basin, while the pose graph,
+    weighted by pair information that leaves a propeller blade's screw motion nearly
+    free, can move views far along it (the sparse posed demo, seed 0: composed 3.8 mm
+    worst pair, after the pose graph 23.6 mm, left 19.6 mm off by the joint step; pass-1
+    scores 3.40 composed against 1.75). Without hints the pose graph alone: there the
+    composed tree scored the same on the right placements, and higher on a wrong one
+    (3.63 against 2.25 on a 242 mm blade twin of the sparse set, seed 1).
 
     Raises:
         RegistrationError: the selection links no two views at all.
@@ -260,19 +276,27 @@ def start_selection(sel: GraphSelection, prepared, prm, hints, v0, vf, inlier_mm
     members = main_component(labels)
     if not members:
         raise RegistrationError("no pair of views has a verified overlap: nothing registers")
-    main = labels[members[0]]
     ref = members[0]
     base = np.asarray(hints[ref], dtype=np.float64) if hints is not None else np.eye(4)
     inv_root_ref = invert_rigid(sel.T_root_view[ref])
     T = [base @ inv_root_ref @ sel.T_root_view[k] if k in members else np.eye(4)
          for k in range(n_views)]
-    edges = [e for e in sel.edges if labels[e.i] == main]
+    poses = [T]
     if prm.pose_graph and len(members) > 2:
-        T = optimise_pose_graph(T, edges, ref, 2.0 * v0)
+        edges = [e for e in sel.edges if labels[e.i] == labels[ref]]
+        T_pg = optimise_pose_graph(T, edges, ref, 2.0 * v0)
+        moved = hints is not None and any(
+            _disagreement(T[k], T_pg[k], probe(prepared[k])) >= vf for k in members)
+        poses = [T_pg, T] if moved else [T_pg]
     reasons = {k: "no verified overlap with the registered views" for k in range(n_views)
                if k not in members}
-    jr = _first_pass(prepared, _Arrays(prepared), T, members, ref, prm, v0, vf, inlier_mm)
-    return Start(T if jr is None else list(jr.T_world_view), members, reasons, ref, jr)
+    arr = _Arrays(prepared)
+    out = []
+    for Tk in poses:
+        jr = _first_pass(prepared, arr, Tk, members, ref, prm, v0, vf, inlier_mm)
+        out.append(Start(Tk if jr is None else list(jr.T_world_view), members, dict(reasons),
+                         ref, jr))
+    return out
 
 
 def finish_selection(start: Start, prepared, prm, hints, v0, vf, inlier_mm):

@@ -12,7 +12,7 @@ them was within 3.8 mm (seed 0); the pose graph, weighted by pair information th
 leaves the blades' screw motion nearly free, moved three views 23.6 mm along it, and
 the joint step settled 19.6 mm off (the views flagged weakly constrained, the blade
 table wrong). Now, with hints, the composed tree competes with the pose graph's poses
-by the pass-1 score (:func:`recon_core.registration.multiview._start_params`).
+by the pass-1 score (:func:`recon_core.registration.refine.start_selection`).
 """
 
 from __future__ import annotations

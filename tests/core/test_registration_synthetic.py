@@ -25,12 +25,16 @@ from .registration_helpers import all_pair_errors, pair_error, pair_error_symmet
 BLADES = 4  # default_propeller()
 
 
-@pytest.fixture(scope="module")
-def hull_scans():
-    V, F, S = hull_scan_setup(n_views=5, seed=0)
+def _hull(asymmetry: float = 0.0):
+    V, F, S = hull_scan_setup(n_views=5, seed=0, asymmetry=asymmetry)
     return simulate_scans(V, F, S, points_per_view=100_000, noise_sigma_mm=0.5,
                           outlier_fraction=0.01, seed=0, random_frames=True,
-                          surface=WigleySurface())
+                          surface=WigleySurface(asymmetry=asymmetry))
+
+
+@pytest.fixture(scope="module")
+def hull_scans():
+    return _hull()
 
 
 @pytest.fixture(scope="module")
@@ -163,10 +167,7 @@ def near_symmetric_hull():
     """The same five stations round the Wigley hull with a fuller bow (``asymmetry`` 0.2,
     half-breadth times 1 + 0.2 * 2x/L): its half-turn twin fits the other side's views
     only roughly, as on a real hull, where the classic hull's twin is exact."""
-    V, F, S = hull_scan_setup(n_views=5, seed=0, asymmetry=0.2)
-    scans = simulate_scans(V, F, S, points_per_view=100_000, noise_sigma_mm=0.5,
-                           outlier_fraction=0.01, seed=0, random_frames=True,
-                           surface=WigleySurface(asymmetry=0.2))
+    scans = _hull(asymmetry=0.2)
     views = [s.view for s in scans]
     res = register_views(views)
     return res, all_pair_errors([s.T_world_view for s in scans], res.T_world_view, views)
