@@ -24,12 +24,18 @@ reusable L2-sized buffer (no page faults on a map, an aligned source); ``idea
 populate``, the map prefaulted by ``madvise(MADV_POPULATE_READ)``; ``idea
 willneed``, ``madvise`` ``MADV_WILLNEED`` then ``MADV_SEQUENTIAL``.
 
+With ``--compiled`` (1 M float32 only; needs ``cffi`` and a C compiler, bench only,
+not a dependency of the package) it also times ``compiled 1 pass``: a C loop built at
+run time (``-O3 -march=native``) that reads each record of the mapped file once and
+writes both float64 trios and the finiteness sum, into fresh outputs like the reader's:
+what a compiled de-interleave-and-cast kernel would reach here.
+
 Each method is timed by wall clock (the bar) and by process CPU time (user + system
 of all threads: what the method costs, nearly free of the preemption a loaded
 machine adds to the wall clock). The machine load (load average, share of idle CPU
 during the run) is recorded with the figures.
 
-Run: ``.venv/bin/python bench/bench_io.py [--ideas]`` (``taskset -c 0,1`` to pin it);
+Run: ``.venv/bin/python bench/bench_io.py [--ideas] [--compiled]`` (``taskset -c 0,1`` to pin it);
 writes ``bench/results/io.json``.
 """
 
@@ -197,8 +203,65 @@ def idea_methods(path: Path, n: int, offset: int, rec: np.dtype) -> dict:
     }
 
 
+_C_KERNEL = r"""
+#include <string.h>
+double deint6(const unsigned char *src, long n, long stride, double *p, double *q) {
+    double s = 0.0;
+    for (long i = 0; i < n; i++, src += stride) {
+        float v[6];
+        memcpy(v, src, 24);
+        p[3*i] = v[0]; p[3*i+1] = v[1]; p[3*i+2] = v[2];
+        q[3*i] = v[3]; q[3*i+1] = v[4]; q[3*i+2] = v[5];
+        s += (double)v[0] + v[1] + v[2] + v[3] + v[4] + v[5];
+    }
+    return s;
+}
+"""
+
+
+def compiled_method(path: Path, n: int, offset: int, build_dir: str):
+    """``compiled 1 pass`` (module docstring), or None without cffi or a compiler."""
+    try:
+        from cffi import FFI
+
+        ffi = FFI()
+        ffi.cdef("double deint6(const unsigned char *, long, long, double *, double *);")
+        ffi.set_source("_bench_deint", _C_KERNEL, extra_compile_args=["-O3", "-march=native"])
+        so = ffi.compile(tmpdir=build_dir)
+        import importlib.util
+
+        spec = importlib.util.spec_from_file_location("_bench_deint", so)
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+    except Exception as exc:  # noqa: BLE001 -- cffi, distutils and the compiler each raise their own; the idea is skipped, said so
+        print(f"compiled kernel skipped: {exc}")
+        return None
+    lib, cffi_ = mod.lib, mod.ffi
+
+    def run():
+        m = np.memmap(path, dtype=np.uint8, mode="r")
+        p, q = np.empty((n, 3)), np.empty((n, 3))
+        total = lib.deint6(
+            cffi_.from_buffer(m) + offset,
+            n,
+            24,
+            cffi_.cast("double *", p.ctypes.data),
+            cffi_.cast("double *", q.ctypes.data),
+        )
+        assert np.isfinite(total)
+        return p, q
+
+    return run
+
+
 def bench_file(
-    path: Path, n: int, offset: int, dtype: str, with_o3d: bool, ideas: bool = False
+    path: Path,
+    n: int,
+    offset: int,
+    dtype: str,
+    with_o3d: bool,
+    ideas: bool = False,
+    compiled: bool = False,
 ) -> dict:
     rec = np.dtype([(c, "<" + dtype) for c in ("x", "y", "z", "nx", "ny", "nz")])
     flat = np.dtype("<" + dtype)
@@ -243,6 +306,13 @@ def bench_file(
         methods["open3d"] = o3d_read
     if ideas and n == 1_000_000:
         methods.update(idea_methods(path, n, offset, rec))
+    if compiled and n == 1_000_000 and dtype == "f4":
+        fn = compiled_method(path, n, offset, str(path.parent))
+        if fn is not None:
+            ref = fromfile()
+            p, q = fn()
+            assert np.array_equal(p[:, 0], ref["x"]) and np.array_equal(q[:, 2], ref["nz"])
+            methods["compiled 1 pass"] = fn
     for fn in methods.values():  # warm the page cache and the allocator
         timed(fn)
     wall: dict[str, list[float]] = {k: [] for k in methods}
@@ -275,6 +345,7 @@ def bench_file(
 
 def main() -> None:
     ideas = "--ideas" in sys.argv[1:]
+    compiled = "--compiled" in sys.argv[1:]
     try:
         import open3d  # noqa: F401
 
@@ -286,7 +357,7 @@ def main() -> None:
         for n, dtype in ((1_000_000, "f4"), (5_000_000, "f4"), (1_000_000, "f8")):
             path = Path(tmp) / f"bench_{n}_{dtype}.ply"
             offset = write_ply(path, n, dtype)
-            results.append(bench_file(path, n, offset, dtype, with_o3d, ideas))
+            results.append(bench_file(path, n, offset, dtype, with_o3d, ideas, compiled))
             path.unlink()
     print(
         f"{'points':>9} {'type':>4} {'method':>18} {'median ms':>10} {'vs fromfile':>12}"

@@ -108,6 +108,7 @@ class JointResult:
     view_centroid: np.ndarray | None = None  # (n, 3) world centroid of each view's samples
     view_radius: np.ndarray | None = None  # (n,) largest sample distance from it (mm)
     ref: int = 0
+    last_step_mm: float = 0.0  # how far the last step moved any view (mm)
 
 
 def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=np.inf,
@@ -247,6 +248,7 @@ def joint_refine(
             cand[s, t] = np.flatnonzero(np.isfinite(d))
     converged = False
     it = 0
+    step = 0.0
     prev = None  # the last raw step, rotations scaled by the radius (acceleration test)
     # each free view's centroid (relative to the centre) and radius: how far a step moves it
     cen_k = np.array([T[k][:3, :3] @ subs[k].mean(0) + T[k][:3, 3] - centre for k in free])
@@ -362,7 +364,7 @@ def joint_refine(
     rad_all = np.array([max(float(np.linalg.norm(src[k] - src[k].mean(0), axis=1).max()), 1e-9)
                         for k in range(n)])
     return JointResult(tuple(T), converged, it, scale, stats, fit, rmse, H_last, W_last,
-                       centre, cen_all, rad_all, ref)
+                       centre, cen_all, rad_all, ref, step)
 
 
 def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bnd, sgn, cand,

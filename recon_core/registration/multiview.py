@@ -123,6 +123,11 @@ def solve_multiview(
         cons = view_constraints(jr.information, jr.info_weight, jr.centre, jr.view_centroid,
                                 jr.view_radius, ref, [k for k in members if k not in reasons],
                                 float(jr.scale_mm))
+    if jr is not None and not jr.converged:
+        warnings.append(f"joint refinement stopped after {jr.iterations} steps still moving "
+                        f"({jr.last_step_mm:.3g} mm in the last step; it converges below "
+                        f"{1e-2 * jr.scale_mm:.2g} mm): the registered views are reported "
+                        "as not converged")
     views_out = []
     for k in range(n_views):
         failed = k in reasons
@@ -136,7 +141,7 @@ def solve_multiview(
             warnings.append(f"view {prepared[k].name!r} {note}")
         views_out.append(ViewRegistration(
             prepared[k].name, T[k] if not failed else np.eye(4),
-            bool(not failed and (jr is None or jr.converged or fit > prm.fail_fitness)),
+            bool(not failed and (jr is None or jr.converged)),
             fit, rmse, failed, reasons.get(k, ""),
             bool(vc is not None and vc.weak), None if vc is None else vc.slip_mm,
             None if vc is None else vc.to_dict(), note,

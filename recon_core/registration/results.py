@@ -15,7 +15,9 @@ class ViewRegistration:
         name: the view's name.
         T_world_view: (4, 4) float64 pose, mm (identity for the reference view unless
             the poses come from hints).
-        converged: the joint refinement converged and the view is registered.
+        converged: the view is registered and the joint refinement converged (its last
+            step moved no view by more than a hundredth of the noise); False when it
+            stopped at its iteration cap still moving (a warning says by how much).
         fitness: share of the view's points lying on some other registered view.
         inlier_rmse_mm: RMS point-to-plane distance of those points.
         failed: the view did not register and is left out of the merge.
