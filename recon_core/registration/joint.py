@@ -39,13 +39,16 @@ the Gauss-Newton information along the slide 8 times too large, the joint step p
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import ProgressFn, invert_rigid, report_progress
-from .quadric import fit_patches, roughness, surface_residuals
+from .matching import Target, match_directions
+from .parallel import map_ordered
+from .quadric import fit_patches, roughness
 from .verify import normals_agree
 
 
@@ -110,37 +113,6 @@ class JointResult:
     ref: int = 0
 
 
-def _match(src_w, tree_j, pts_j, nrm_j, Tinv_j, R_j, max_d, bnd_j=None, tan_max=np.inf,
-           patches_j=None):
-    """Correspondences of world points on view j's planes: (mask, r (m,), normals (m, 3)
-    in the world). Pairs whose source lies more than ``tan_max`` from the target point
-    *along* its tangent plane are dropped: off the edge of the target's data, the plane
-    of its last point is extrapolated, and the curvature makes such residuals one-sided
-    (kappa d^2 / 2: 0.3 mm at 10 mm on the simulated hull's bilge), which drags nearly
-    free motions by millimetres. With ``patches_j`` (:mod:`.quadric`) the residual and
-    normal are those of the target point's quadric patch and the returned target point
-    is p's foot on it."""
-    p_j = src_w @ Tinv_j[:3, :3].T + Tinv_j[:3, 3]
-    d, idx = tree_j.query(p_j, k=1, distance_upper_bound=max_d)
-    ok = np.isfinite(d)
-    if bnd_j is not None:
-        ok[ok] = ~bnd_j[idx[ok]]
-    q = pts_j[idx[ok]]
-    n = nrm_j[idx[ok]]
-    dv = p_j[ok] - q
-    r = np.sum(dv * n, axis=1)
-    j = idx[ok]
-    if np.isfinite(tan_max):
-        near = np.sum(dv * dv, axis=1) - r * r < tan_max * tan_max
-        ok[np.flatnonzero(ok)[~near]] = False
-        r, n, q, j = r[near], n[near], q[near], j[near]
-    if patches_j is not None:
-        p_ok = p_j[ok]
-        r, n = surface_residuals(p_ok, q, j, patches_j)
-        q = p_ok - r[:, None] * n
-    return ok, r, n @ R_j.T, q @ R_j.T + (-R_j @ Tinv_j[:3, 3])
-
-
 def joint_refine(
     points: list[np.ndarray],
     normals: list[np.ndarray],
@@ -163,6 +135,7 @@ def joint_refine(
     accelerate: bool = True,
     noise_mm: float | None = None,
     surface: str = "quadric",
+    threads: int = 1,
 ) -> JointResult:
     """Refine all poses jointly (module docstring); returns the new ``T_world_view``.
 
@@ -192,24 +165,31 @@ def joint_refine(
             (the median over the views).
         surface: "quadric": residuals on each target point's local quadric patch
             (:mod:`.quadric`); "plane": on its tangent plane.
+        threads: threads for the per-view set-up and the per-pair-direction matching
+            (:func:`.parallel.thread_count`; the result does not depend on it: the
+            terms are summed in the serial order).
     """
     n = len(points)
     if not 0 <= ref < n:
         raise ParameterError("reference view out of range")
     rng = np.random.default_rng(seed)
     sgn = [False] * n if signed is None else [bool(x) for x in signed]
-    trees = [cKDTree(p) for p in points]
-    # the tangential reach of a target point: its spacing (median neighbour distance)
-    tan = [float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
-           for tr, p in zip(trees, points, strict=True)]
-    floor = (float(np.median([roughness(p, nr, tr)
-                              for p, nr, tr in zip(points, normals, trees, strict=True)]))
-             if noise_mm is None else float(noise_mm))
     if surface not in ("quadric", "plane"):
         raise ParameterError(f"unknown target surface {surface!r}")
-    pat = ([fit_patches(p, nr, tr) for p, nr, tr in zip(points, normals, trees, strict=True)]
-           if surface == "quadric" else [None] * n)
     bnd = boundary if boundary is not None else [np.zeros(p.shape[0], bool) for p in points]
+
+    def target(k: int) -> tuple[Target, float]:
+        p, nr = points[k], normals[k]
+        tr = cKDTree(p)
+        # the tangential reach of a target point: its spacing (median neighbour distance)
+        tan = float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
+        rough = roughness(p, nr, tr) if noise_mm is None else 0.0
+        pat = fit_patches(p, nr, tr) if surface == "quadric" else None
+        return Target(p, nr, tr, bnd[k], tan, pat), rough
+
+    tgt, rough = zip(*map_ordered(target, range(n), threads), strict=True)
+    trees = [t.tree for t in tgt]
+    floor = float(np.median(rough)) if noise_mm is None else float(noise_mm)
     subs, sub_n = [], []
     for k in range(n):
         if sources is not None:
@@ -238,13 +218,16 @@ def joint_refine(
     # the sources of each pair direction that can match at all: within 2 max_dist of the
     # target at the start (the poses move by far less during the refinement), so later
     # iterations query only the overlap
-    cand = {}
-    for i, j in pairs:
-        for s, t in ((i, j), (j, i)):
-            D = invert_rigid(T[t]) @ T[s]
-            d, _ = trees[t].query(subs[s] @ D[:3, :3].T + D[:3, 3], k=1,
-                                  distance_upper_bound=2.0 * max_d)
-            cand[s, t] = np.flatnonzero(np.isfinite(d))
+    dirs = [(s, t) for i, j in pairs for s, t in ((i, j), (j, i))]
+
+    def reach(st: tuple[int, int]) -> np.ndarray:
+        s, t = st
+        D = invert_rigid(T[t]) @ T[s]
+        d, _ = trees[t].query(subs[s] @ D[:3, :3].T + D[:3, 3], k=1,
+                              distance_upper_bound=2.0 * max_d)
+        return np.flatnonzero(np.isfinite(d))
+
+    cand = dict(zip(dirs, map_ordered(reach, dirs, threads), strict=True))
     converged = False
     it = 0
     prev = None  # the last raw step, rotations scaled by the radius (acceleration test)
@@ -261,47 +244,30 @@ def joint_refine(
         all_r = []
         src_w = [subs[k] @ T[k][:3, :3].T + T[k][:3, 3] for k in range(n)]
         nrm_w = [sub_n[k] @ T[k][:3, :3].T for k in range(n)]
-        matches = []
-        for i, j in pairs:
-            for s, t in ((i, j), (j, i)):
-                c = cand[s, t]
-                Tinv = invert_rigid(T[t])
-                ok, r, n_w, q_w = _match(src_w[s][c], trees[t], points[t], normals[t], Tinv,
-                                         T[t][:3, :3], max_d, bnd[t], tan[t], pat[t])
-                n_s = nrm_w[s][c][ok]
-                compat = normals_agree(n_s, n_w, sgn[s] and sgn[t])
-                if compat.sum() >= 6:
-                    matches.append((s, t, r[compat], n_w[compat], src_w[s][c][ok][compat] - centre,
-                                    n_s[compat], q_w[compat] - centre))
+        found = match_directions([(src_w[s][cand[s, t]], t) for s, t in dirs], list(tgt), T,
+                                 max_d, threads)
+
+        matches = [m for m in map_ordered(
+            _compatible, [(s, t, cand[s, t], f, src_w[s], nrm_w[s], sgn[s] and sgn[t], centre)
+                          for (s, t), f in zip(dirs, found, strict=True)], threads)
+                   if m is not None]
         if it == 1 and matches:  # the first scale from the data too (Zhang 1994)
             r0 = np.concatenate([m[2] for m in matches])
             scale = max(1.4826 * float(np.median(np.abs(r0 - np.median(r0)))),
                         1e-3 * min_dist_mm, floor)
-        for s, t, r, n_w, p_w, n_s, q_w in matches:
+        blocks = map_ordered(partial(_blocks, scale=scale, kernel=kernel, objective=objective),
+                             matches, threads)
+        for (s, t, *_), (Hss, Htt, Hst, Hts, gs, gt, wsum, r) in zip(matches, blocks,
+                                                                     strict=True):
             si, ti = slice(6 * s, 6 * s + 6), slice(6 * t, 6 * t + 6)
-            if objective == "symmetric":
-                # Rusinkiewicz (2019): residual along the mean normal, both views move
-                n_s = n_s * np.sign(np.sum(n_s * n_w, axis=1))[:, None]
-                m = n_s + n_w
-                m /= np.maximum(np.linalg.norm(m, axis=1), 1e-12)[:, None]
-                dpq = p_w - q_w
-                r = np.sum(dpq * m, axis=1)
-                a = np.hstack([np.cross(p_w, m) + np.cross(n_s, dpq), m])
-                b_t = np.hstack([np.cross(q_w, m) - np.cross(n_w, dpq), m])
-            else:
-                a = np.hstack([np.cross(p_w, n_w), n_w])
-                b_t = a
-            w = _weights(r, scale, kernel)
-            aw = a * w[:, None]
-            bw = b_t * w[:, None]
-            H[si, si] += aw.T @ a
-            H[ti, ti] += bw.T @ b_t
-            H[si, ti] -= aw.T @ b_t
-            H[ti, si] -= bw.T @ a
-            g[si] += aw.T @ r
-            g[ti] -= bw.T @ r
-            W[s] += float(w.sum())
-            W[t] += float(w.sum())
+            H[si, si] += Hss
+            H[ti, ti] += Htt
+            H[si, ti] -= Hst
+            H[ti, si] -= Hts
+            g[si] += gs
+            g[ti] -= gt
+            W[s] += wsum
+            W[t] += wsum
             all_r.append(r)
         if not all_r:
             break
@@ -354,9 +320,9 @@ def joint_refine(
         if step < 1e-2 * scale:  # the views move by a hundredth of the noise
             converged = True
             break
-    stats, fit, rmse = _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d,
-                                    scale if inlier_mm is None else inlier_mm / 3.0, bnd, sgn,
-                                    cand, tan, pat)
+    stats, fit, rmse = _final_stats(tgt, subs, sub_n, T, pairs, max_d,
+                                    scale if inlier_mm is None else inlier_mm / 3.0, sgn, cand,
+                                    threads)
     src = [s_k if s_k.shape[0] else points[k] for k, s_k in enumerate(subs)]
     cen_all = np.array([T[k][:3, :3] @ src[k].mean(0) + T[k][:3, 3] for k in range(n)])
     rad_all = np.array([max(float(np.linalg.norm(src[k] - src[k].mean(0), axis=1).max()), 1e-9)
@@ -365,9 +331,47 @@ def joint_refine(
                        centre, cen_all, rad_all, ref)
 
 
-def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bnd, sgn, cand,
-                 tan, pat):
-    n = len(points)
+def _compatible(d: tuple):
+    """One direction's matches (``joint_refine``) whose normals agree, or None (< 6):
+    (s, t, residuals, target normals, source points, source normals, target points),
+    world coordinates about ``centre``."""
+    s, t, c, (ok, r, n_w, q_w), src_w, nrm_w, signed, centre = d
+    n_s = nrm_w[c][ok]
+    compat = normals_agree(n_s, n_w, signed)
+    if compat.sum() < 6:
+        return None
+    return (s, t, r[compat], n_w[compat], src_w[c][ok][compat] - centre, n_s[compat],
+            q_w[compat] - centre)
+
+
+def _blocks(m: tuple, scale: float, kernel: str, objective: str):
+    """One direction's terms of the Gauss-Newton system from its :func:`_compatible`
+    matches: (H_ss, H_tt, H_st, H_ts, g_s, g_t, summed weight, residuals)."""
+    _, _, r, n_w, p_w, n_s, q_w = m
+    if objective == "symmetric":
+        # Rusinkiewicz (2019): residual along the mean normal, both views move
+        n_s = n_s * np.sign(np.sum(n_s * n_w, axis=1))[:, None]
+        m = n_s + n_w
+        m /= np.maximum(np.linalg.norm(m, axis=1), 1e-12)[:, None]
+        dpq = p_w - q_w
+        r = np.sum(dpq * m, axis=1)
+        a = np.hstack([np.cross(p_w, m) + np.cross(n_s, dpq), m])
+        b_t = np.hstack([np.cross(q_w, m) - np.cross(n_w, dpq), m])
+    else:
+        a = np.hstack([np.cross(p_w, n_w), n_w])
+        b_t = a
+    w = _weights(r, scale, kernel)
+    aw = a * w[:, None]
+    bw = b_t * w[:, None]
+    return (aw.T @ a, bw.T @ b_t, aw.T @ b_t, bw.T @ a, aw.T @ r, bw.T @ r, float(w.sum()), r)
+
+
+def _final_stats(tgt, subs, sub_n, T, pairs, max_d, scale, sgn, cand, threads):
+    dirs = [(s, t) for i, j in pairs for s, t in ((i, j), (j, i))]
+    found = iter(match_directions(
+        [(subs[s][cand[s, t]] @ T[s][:3, :3].T + T[s][:3, 3], t) for s, t in dirs],
+        list(tgt), T, max_d, threads))
+    n = len(tgt)
     matched = [np.zeros(s.shape[0], dtype=bool) for s in subs]
     sq = np.zeros(n)
     cnt = np.zeros(n)
@@ -377,10 +381,7 @@ def _final_stats(points, normals, subs, sub_n, trees, T, pairs, max_d, scale, bn
         fr, rs, m = [], [], 0
         for s, t in ((i, j), (j, i)):
             c = cand[s, t]
-            src = subs[s][c] @ T[s][:3, :3].T + T[s][:3, 3]
-            Tinv = invert_rigid(T[t])
-            ok, r, n_w, _ = _match(src, trees[t], points[t], normals[t], Tinv, T[t][:3, :3],
-                                   max_d, bnd[t], tan[t], pat[t])
+            ok, r, n_w, _ = next(found)
             nrm = sub_n[s][c] @ T[s][:3, :3].T
             good = normals_agree(nrm[ok], n_w, sgn[s] and sgn[t]) & (np.abs(r) < inl)
             sel = c[np.flatnonzero(ok)[good]]

@@ -45,10 +45,20 @@ class Patches:
 
     def ensure(self, idx: np.ndarray) -> None:
         """Fit the patches of the points ``idx`` not fitted yet."""
+        self.fit(self.claim(idx))
+
+    def claim(self, idx: np.ndarray) -> np.ndarray:
+        """The points of ``idx`` not fitted yet (sorted, unique), marked as fitted: the
+        next batch, to :meth:`fit` (the batch changes a fit in the last bits, so a
+        threaded caller claims in its serial order, then fits the batches in any)."""
         todo = np.unique(idx[~self.done[idx]])
+        self.done[todo] = True
+        return todo
+
+    def fit(self, todo: np.ndarray) -> None:
+        """Fit the patches of one batch of points (from :meth:`claim`)."""
         if todo.size:
             self.coef[todo] = _fit(self.points, self.tree, self.frame, todo, self.k)
-            self.done[todo] = True
 
 
 def _frames(normals: np.ndarray) -> np.ndarray:

@@ -207,7 +207,7 @@ def _first_pass(prepared, arr, T, members, ref, prm, v0, vf, inlier_mm) -> Joint
     return joint_refine(arr.pts, arr.nrm, T, pairs, ref, v0, 1.5 * vf,
                         max(prm.joint_iterations // 2, 1), prm.robust_kernel,
                         max(prm.joint_samples_per_view // 4, 200), None, prm.seed, arr.bnd,
-                        inlier_mm, signed=arr.sgn)
+                        inlier_mm, signed=arr.sgn, threads=prm.threads)
 
 
 def _final_pass(arr, jr: JointResult, ref, prm, vf, inlier_mm) -> JointResult:
@@ -222,7 +222,7 @@ def _final_pass(arr, jr: JointResult, ref, prm, vf, inlier_mm) -> JointResult:
         return jr
     return joint_refine(arr.pts, arr.nrm, list(jr.T_world_view), strong, ref, 3.0 * vf, 1.5 * vf,
                         prm.joint_iterations, prm.robust_kernel, prm.joint_samples_per_view,
-                        None, prm.seed, arr.bnd, inlier_mm, signed=arr.sgn)
+                        None, prm.seed, arr.bnd, inlier_mm, signed=arr.sgn, threads=prm.threads)
 
 
 @dataclass

@@ -1,0 +1,115 @@
+"""Correspondences of the joint step (:mod:`.joint`), many pair directions at once.
+
+A *direction* (s, t) pairs world points of view s with view t's data: the nearest
+target point (within the correspondence distance, off the target's boundary band,
+within the target's spacing of it along its tangent plane), and the target's plane or
+quadric patch there (:mod:`.quadric`). :func:`match_directions` matches a list of
+directions on threads (:func:`.parallel.map_ordered`: the k-d tree queries and the
+large array operations release the GIL), results in input order.
+
+Bit-identical for every thread count: the quadric patches are fitted lazily, in
+batches, and a batch's median neighbour distance scales the fit's ridge term
+(:func:`.quadric._fit`), so the batch a patch is fitted in changes its coefficients in
+the last bits. The batches are therefore claimed in the directions' input order, in
+one serial pass between the queries and the fits (:meth:`.quadric.Patches.claim`),
+exactly the batches a serial run fits.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from ..types import invert_rigid
+from .parallel import map_ordered
+from .quadric import Patches, surface_residuals
+
+
+@dataclass(frozen=True)
+class Target:
+    """One view as the target of correspondences, in its own frame.
+
+    Attributes:
+        points, normals: (N, 3) fine points and unit normals.
+        tree: k-d tree of ``points``.
+        boundary: (N,) bool, points no correspondence may land on.
+        tan_mm: largest offset of a source from its target point along the target's
+            tangent plane (inf: no limit).
+        patches: the quadric patches of ``points``, or None (tangent planes).
+    """
+
+    points: np.ndarray
+    normals: np.ndarray
+    tree: cKDTree
+    boundary: np.ndarray
+    tan_mm: float = np.inf
+    patches: Patches | None = None
+
+
+@dataclass(frozen=True)
+class _Near:
+    """Nearest target points of one direction, in the target's frame."""
+
+    ok: np.ndarray  # (m,) bool: the source has a correspondence
+    p: np.ndarray  # (k, 3) the matched sources
+    q: np.ndarray  # (k, 3) their target points
+    n: np.ndarray  # (k, 3) the target normals there
+    r: np.ndarray  # (k,) plane distances
+    j: np.ndarray  # (k,) target point indices
+
+
+def _nearest(src_w: np.ndarray, tgt: Target, Tinv: np.ndarray, max_d: float) -> _Near:
+    """Pairs whose source lies more than ``tgt.tan_mm`` from the target point *along*
+    its tangent plane are dropped: off the edge of the target's data, the plane of its
+    last point is extrapolated, and the curvature makes such residuals one-sided
+    (kappa d^2 / 2: 0.3 mm at 10 mm on the simulated hull's bilge), which drags nearly
+    free motions by millimetres."""
+    p_j = src_w @ Tinv[:3, :3].T + Tinv[:3, 3]
+    d, idx = tgt.tree.query(p_j, k=1, distance_upper_bound=max_d)
+    ok = np.isfinite(d)
+    ok[ok] = ~tgt.boundary[idx[ok]]
+    q = tgt.points[idx[ok]]
+    n = tgt.normals[idx[ok]]
+    dv = p_j[ok] - q
+    r = np.sum(dv * n, axis=1)
+    j = idx[ok]
+    if np.isfinite(tgt.tan_mm):
+        near = np.sum(dv * dv, axis=1) - r * r < tgt.tan_mm * tgt.tan_mm
+        ok[np.flatnonzero(ok)[~near]] = False
+        r, n, q, j = r[near], n[near], q[near], j[near]
+    return _Near(ok, p_j[ok], q, n, r, j)
+
+
+def _to_world(nr: _Near, tgt: Target, T_t: np.ndarray, Tinv: np.ndarray):
+    """(ok, r, normals, target points) of one direction, in the world; with patches
+    the residual and normal are the patch's and the target point is p's foot on it."""
+    r, n, q = nr.r, nr.n, nr.q
+    if tgt.patches is not None:
+        r, n = surface_residuals(nr.p, q, nr.j, tgt.patches)
+        q = nr.p - r[:, None] * n
+    R = T_t[:3, :3]
+    return nr.ok, r, n @ R.T, q @ R.T + (-R @ Tinv[:3, 3])
+
+
+def match_directions(sources: list[tuple[np.ndarray, int]], targets: list[Target],
+                     T_world_view: list[np.ndarray], max_d: float, threads: int = 1) -> list:
+    """Correspondences of world points ``src_w`` (m, 3) on view ``t`` for every
+    ``(src_w, t)`` of ``sources``, in order: per direction (ok (m,) bool, residuals (k,),
+    target normals (k, 3) and target points (k, 3) in the world), k = ok.sum()."""
+    Tinv = {t: invert_rigid(T_world_view[t]) for _, t in sources}
+    near = list(map_ordered(lambda st: _nearest(st[0], targets[st[1]], Tinv[st[1]], max_d),
+                            sources, threads))
+    batches = []  # claimed in input order: the batches of a serial run (module docstring)
+    for (_, t), nr in zip(sources, near, strict=True):
+        pat = targets[t].patches
+        if pat is not None:
+            todo = pat.claim(nr.j)
+            if todo.size:
+                batches.append((pat, todo))
+    list(map_ordered(lambda b: b[0].fit(b[1]), batches, threads))
+    return list(map_ordered(lambda k: _to_world(near[k], targets[sources[k][1]],
+                                                T_world_view[sources[k][1]],
+                                                Tinv[sources[k][1]]),
+                            range(len(sources)), threads))
