@@ -92,6 +92,13 @@ def transform_normals(T: np.ndarray, normals: np.ndarray) -> np.ndarray:
     return normals @ T[:3, :3].T
 
 
+def dot_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise dot products of (..., 3) arrays, shape (...): ``np.sum(a * b, axis=-1)``
+    to the last bit (the same rounded products, added left to right), 4-7 times faster
+    on (N, 3) arrays, where NumPy's reduction over the short last axis is slow."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
 def invert_rigid(T: np.ndarray) -> np.ndarray:
     """Inverse of a rigid (4, 4) transform without a general matrix inverse."""
     R = T[:3, :3]

@@ -28,6 +28,7 @@ import open3d as o3d
 from scipy.spatial import cKDTree
 
 from ..errors import ParameterError, RegistrationError
+from ..types import dot_rows
 from .svd_icp import best_fit_transform, best_fit_transform_batch
 
 #: serialises the calls that seed and then draw from Open3D's global random engine
@@ -137,8 +138,8 @@ def ransac_hypotheses(
         else:
             s = rng.integers(0, M, size=(nb, 3))
         a3, b3 = A[s], B[s]
-        ea = np.linalg.norm(a3 - np.roll(a3, 1, axis=1), axis=2)
-        eb = np.linalg.norm(b3 - np.roll(b3, 1, axis=1), axis=2)
+        da, db = a3 - np.roll(a3, 1, axis=1), b3 - np.roll(b3, 1, axis=1)
+        ea, eb = np.sqrt(dot_rows(da, da)), np.sqrt(dot_rows(db, db))
         ok = np.all(
             (eb >= edge_ratio * ea) & (ea >= edge_ratio * eb) & (ea > min_edge), axis=1
         )
@@ -149,9 +150,10 @@ def ransac_hypotheses(
         for c0 in range(0, R.shape[0], 256):
             Rc, tc = R[c0 : c0 + 256], t[c0 : c0 + 256]
             moved = np.matmul(B_s[None], np.swapaxes(Rc, 1, 2)) + tc[:, None, :]
-            hit = np.sum((moved - A_s) ** 2, axis=2) < inlier_mm**2
+            dm = moved - A_s
+            hit = dot_rows(dm, dm) < inlier_mm**2
             if NA_s is not None:
-                hit &= np.sum(np.matmul(NB_s[None], np.swapaxes(Rc, 1, 2)) * NA_s, axis=2) > 0.5
+                hit &= dot_rows(np.matmul(NB_s[None], np.swapaxes(Rc, 1, 2)), NA_s) > 0.5
             score = np.sum(hit, axis=1)
             keep_R.append(Rc)
             keep_t.append(tc)
@@ -184,9 +186,10 @@ def ransac_hypotheses(
         alive &= far >= distinct
     out: list[tuple[np.ndarray, int]] = []
     def inliers(T: np.ndarray) -> np.ndarray:
-        inl = np.sum((B @ T[:3, :3].T + T[:3, 3] - A) ** 2, axis=1) < inlier_mm**2
+        d = B @ T[:3, :3].T + T[:3, 3] - A
+        inl = dot_rows(d, d) < inlier_mm**2
         if NA is not None:
-            inl &= np.sum((NB @ T[:3, :3].T) * NA, axis=1) > 0.5
+            inl &= dot_rows(NB @ T[:3, :3].T, NA) > 0.5
         return inl
 
     for i in picked:

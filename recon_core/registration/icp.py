@@ -23,6 +23,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
+from ..types import dot_rows
 from .joint import exp_se3
 from .verify import normals_agree
 
@@ -84,11 +85,12 @@ def icp_point_to_plane(
         q = target[idx[ok]]
         n = target_normals[idx[ok]]
         p = p[ok]
-        r = np.sum((p - q) * n, axis=1)
+        r = dot_rows(p - q, n)
         s = scale_mm if scale_mm else max(1.4826 * float(np.median(np.abs(r))), 1e-9)
         w = robust_weights(r, s, kernel)
         c = q.mean(axis=0)
-        rho2 = float(np.mean(np.sum((q - c) ** 2, axis=1)))
+        qc = q - c
+        rho2 = float(np.mean(dot_rows(qc, qc)))
         pc = p - c
         a = np.empty((r.size, 6))
         a[:, 0] = pc[:, 1] * n[:, 2] - pc[:, 2] * n[:, 1]

@@ -45,7 +45,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
-from ..types import ProgressFn, invert_rigid, report_progress
+from ..types import ProgressFn, dot_rows, invert_rigid, report_progress
 from .matching import Target, match_directions
 from .parallel import map_ordered
 from .quadric import fit_patches, roughness
@@ -350,11 +350,11 @@ def _blocks(m: tuple, scale: float, kernel: str, objective: str):
     _, _, r, n_w, p_w, n_s, q_w = m
     if objective == "symmetric":
         # Rusinkiewicz (2019): residual along the mean normal, both views move
-        n_s = n_s * np.sign(np.sum(n_s * n_w, axis=1))[:, None]
+        n_s = n_s * np.sign(dot_rows(n_s, n_w))[:, None]
         m = n_s + n_w
-        m /= np.maximum(np.linalg.norm(m, axis=1), 1e-12)[:, None]
+        m /= np.maximum(np.sqrt(dot_rows(m, m)), 1e-12)[:, None]
         dpq = p_w - q_w
-        r = np.sum(dpq * m, axis=1)
+        r = dot_rows(dpq, m)
         a = np.hstack([np.cross(p_w, m) + np.cross(n_s, dpq), m])
         b_t = np.hstack([np.cross(q_w, m) - np.cross(n_w, dpq), m])
     else:

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ..types import invert_rigid
+from ..types import dot_rows, invert_rigid
 from .parallel import map_ordered
 from .quadric import Patches, surface_residuals
 
@@ -73,10 +73,10 @@ def _nearest(src_w: np.ndarray, tgt: Target, Tinv: np.ndarray, max_d: float) -> 
     q = tgt.points[idx[ok]]
     n = tgt.normals[idx[ok]]
     dv = p_j[ok] - q
-    r = np.sum(dv * n, axis=1)
+    r = dot_rows(dv, n)
     j = idx[ok]
     if np.isfinite(tgt.tan_mm):
-        near = np.sum(dv * dv, axis=1) - r * r < tgt.tan_mm * tgt.tan_mm
+        near = dot_rows(dv, dv) - r * r < tgt.tan_mm * tgt.tan_mm
         ok[np.flatnonzero(ok)[~near]] = False
         r, n, q, j = r[near], n[near], q[near], j[near]
     return _Near(ok, p_j[ok], q, n, r, j)

@@ -29,6 +29,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..types import dot_rows
+
 
 class Patches:
     """Quadric patches of a cloud's points, fitted on first use (only the points some
@@ -107,7 +109,7 @@ def surface_residuals(p: np.ndarray, q: np.ndarray, idx: np.ndarray,
     u, v, w = L[:, 0], L[:, 1], L[:, 2]
     hgt = a * u * u + b * u * v + c * v * v + d * u + e * v + f
     g = np.stack([-(2 * a * u + b * v + d), -(b * u + 2 * c * v + e), np.ones_like(u)], axis=1)
-    gn = np.linalg.norm(g, axis=1)
+    gn = np.sqrt(dot_rows(g, g))
     n = np.einsum("mji,mj->mi", E, g) / gn[:, None]
     return (w - hgt) / gn, n
 
@@ -127,4 +129,4 @@ def roughness(points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = No
     probe, nrm = points[::step], normals[::step]
     _, idx = tree.query(probe, k=k + 1)
     c = points[idx[:, 1:]].mean(axis=1)
-    return float(1.4826 * np.median(np.abs(np.sum((probe - c) * nrm, axis=1))))
+    return float(1.4826 * np.median(np.abs(dot_rows(probe - c, nrm))))

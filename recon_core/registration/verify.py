@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..types import dot_rows
+
 COS_NORMAL = 0.5  # normals within 60 degrees
 
 
@@ -15,7 +17,7 @@ def normals_agree(n_a: np.ndarray, n_b: np.ndarray, signed: bool) -> np.ndarray:
     two scans of one surface point see it from the same side. Unsigned keeps views
     whose orientation is a guess (propagation) from losing true correspondences.
     """
-    c = np.sum(n_a * n_b, axis=1)
+    c = dot_rows(n_a, n_b)
     return c > COS_NORMAL if signed else np.abs(c) > COS_NORMAL
 
 
@@ -69,12 +71,12 @@ def evaluate(
     ok = np.isfinite(d)
     ia_ok = ia[ok]
     agree = normals_agree(nb_a[ok], na[ia_ok], signed)
-    res_ok = np.abs(np.sum((pb_a[ok] - pa[ia_ok]) * na[ia_ok], 1))
+    res_ok = np.abs(dot_rows(pb_a[ok] - pa[ia_ok], na[ia_ok]))
     miss = int(np.sum(agree & (res_ok > 3.0 * sig)))
     ok[ok] = agree & (res_ok < plane)
     fit_b = float(ok.mean())
     q, n = pa[ia[ok]], na[ia[ok]]
-    r = np.sum((pb_a[ok] - q) * n, 1)
+    r = dot_rows(pb_a[ok] - q, n)
     rmse = float(np.sqrt(np.mean(r**2))) if r.size else float("inf")
     a = np.hstack([np.cross(q, n), n])
     info = a.T @ a
@@ -85,10 +87,10 @@ def evaluate(
     ok2 = np.isfinite(d2)
     ib_ok = ib[ok2]
     agree2 = normals_agree(na[ok2] @ R, nb[ib_ok], signed)
-    res2 = np.abs(np.sum((pa_b[ok2] - pb[ib_ok]) * nb[ib_ok], 1))
+    res2 = np.abs(dot_rows(pa_b[ok2] - pb[ib_ok], nb[ib_ok]))
     miss2 = int(np.sum(agree2 & (res2 > 3.0 * sig)))
     ok2[ok2] = agree2 & (res2 < plane)
-    r2 = np.sum((pa_b[ok2] - pb[ib[ok2]]) * nb[ib[ok2]], 1)
+    r2 = dot_rows(pa_b[ok2] - pb[ib[ok2]], nb[ib[ok2]])
     overlap = max(fit_b, float(ok2.mean()))
     return fit_b, overlap, rmse, info, max(quality(r, miss, pb.shape[0]),
                                            quality(r2, miss2, pa.shape[0]))
