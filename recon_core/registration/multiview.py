@@ -32,6 +32,7 @@ from ..types import ProgressFn, View, invert_rigid, report_progress, transform_p
 from .confidence import pair_confidence, view_constraints
 from .features import PreparedView, choose_voxel_sizes, prepare_view
 from .graph import search_configurations
+from .joint import PairStats
 from .pairwise import PairResult, register_pair
 from .parallel import map_ordered
 from .refine import Support, finish_selection, probe, start_selection
@@ -103,7 +104,7 @@ def solve_multiview(
     v0 = max(p.voxels_mm[0] for p in prepared)
     vf = max(p.voxels_mm[-1] for p in prepared)
     probes = [probe(p) for p in prepared]
-    support = Support(prepared, v0)
+    support = Support(prepared, v0, prm.threads)
     configs = search_configurations(n_views, cands, probes, 2.0 * v0, support,
                                     placement=support.placement)[:2]
     t1 = time.perf_counter()
@@ -141,7 +142,7 @@ def solve_multiview(
             bool(vc is not None and vc.weak), None if vc is None else vc.slip_mm,
             None if vc is None else vc.to_dict(), note,
         ))
-    pairs_out = _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings)
+    pairs_out = _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings, prm.threads)
     timings = {"graph_s": t1 - t0, "refine_s": t3 - t1}
     return MultiViewResult(tuple(views_out), tuple(pairs_out), ref, tuple(warnings), timings,
                            (v0, vf))
@@ -158,26 +159,28 @@ def _adjoint(T: np.ndarray) -> np.ndarray:
     return A
 
 
-def _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings) -> list[PairRegistration]:
+def _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings,
+                 threads: int = 1) -> list[PairRegistration]:
     """Per pair: final overlap / residual, and the confidence of the pairs used."""
     out: dict[tuple[int, int], PairRegistration] = {}
-    if jr is not None:
-        for s in jr.pairs:
-            if s.i in reasons or s.j in reasons:
-                continue
-            T_ij = invert_rigid(T[s.i]) @ T[s.j]
-            conf = None
-            try:
-                c = pair_confidence(prepared[s.i].points[-1], prepared[s.i].normals[-1],
-                                    prepared[s.j].points[-1], T_ij, 2.0 * vf)
-                conf = c.to_dict()
-                if c.weak:
-                    warnings.append(f"pair {prepared[s.i].name!r}-{prepared[s.j].name!r}: "
-                                    f"{c.description}")
-            except ParameterError:
-                conf = None  # too few correspondences to judge
-            out[(s.i, s.j)] = PairRegistration(
-                s.i, s.j, s.overlap, s.residual_mm, s.overlap, True, T_ij, conf)
+
+    def confidence(s: PairStats):
+        T_ij = invert_rigid(T[s.i]) @ T[s.j]
+        try:
+            return T_ij, pair_confidence(prepared[s.i].points[-1], prepared[s.i].normals[-1],
+                                         prepared[s.j].points[-1], T_ij, 2.0 * vf)
+        except ParameterError:
+            return T_ij, None  # too few correspondences to judge
+
+    used = [s for s in (jr.pairs if jr is not None else ())
+            if s.i not in reasons and s.j not in reasons]
+    for s, (T_ij, c) in zip(used, map_ordered(confidence, used, threads), strict=True):
+        if c is not None and c.weak:
+            warnings.append(f"pair {prepared[s.i].name!r}-{prepared[s.j].name!r}: "
+                            f"{c.description}")
+        out[(s.i, s.j)] = PairRegistration(
+            s.i, s.j, s.overlap, s.residual_mm, s.overlap, True, T_ij,
+            None if c is None else c.to_dict())
     for pr in pair_results:
         i, j = min(pr.i, pr.j), max(pr.i, pr.j)
         if (i, j) in out:

@@ -31,10 +31,11 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import RegistrationError
-from ..types import invert_rigid, transform_points
+from ..types import dot_rows, invert_rigid, transform_points
 from .features import PreparedView
 from .graph import GraphSelection, _disagreement
 from .joint import JointResult, joint_refine
+from .parallel import map_ordered
 from .posegraph import optimise_pose_graph
 from .verify import normals_agree
 
@@ -59,10 +60,11 @@ class Support:
     60 degrees, in sign where both views face their scanners), see
     :func:`.graph.search_configurations`."""
 
-    def __init__(self, prepared: list[PreparedView], v0: float) -> None:
+    def __init__(self, prepared: list[PreparedView], v0: float, threads: int = 1) -> None:
         self.p = prepared
         self.v0 = v0
-        self.trees = [cKDTree(p.points[-1]) for p in prepared]
+        self.threads = threads  # over the views of a placement (the sum keeps its order)
+        self.trees = list(map_ordered(lambda p: cKDTree(p.points[-1]), prepared, threads))
         self.probe_idx = [probe_index(p) for p in prepared]
 
     def __call__(self, sel: GraphSelection) -> float:
@@ -75,25 +77,31 @@ class Support:
     def placement(self, views: list[int], poses: list[np.ndarray]) -> float:
         """Support of one component: ``views`` at ``poses`` (one frame)."""
         total = 0.0
-        for a, k in enumerate(views):
-            pk = self.p[k]
-            ii = self.probe_idx[k]
-            pts, nrm = pk.points[-1][ii], pk.normals[-1][ii]
-            on = np.zeros(ii.size, dtype=bool)
-            for b, m in enumerate(views):
-                if m == k:
-                    continue
-                D = invert_rigid(poses[b]) @ poses[a]
-                q = pts @ D[:3, :3].T + D[:3, 3]
-                d, idx = self.trees[m].query(q, k=1, distance_upper_bound=2.0 * self.v0)
-                ok = np.isfinite(d)
-                pm, nm = self.p[m].points[-1], self.p[m].normals[-1]
-                j = idx[ok]
-                good = (np.abs(np.sum((q[ok] - pm[j]) * nm[j], 1)) < 0.5 * self.v0) & (
-                    normals_agree(nrm[ok] @ D[:3, :3].T, nm[j], pk.signed and self.p[m].signed))
-                on[np.flatnonzero(ok)[good]] = True
-            total += float(on.mean())
+        for share in map_ordered(lambda a: self._on_others(a, views, poses), range(len(views)),
+                                 self.threads):
+            total += share
         return total
+
+    def _on_others(self, a: int, views: list[int], poses: list[np.ndarray]) -> float:
+        """Share of the probes of ``views[a]`` on the other views (:meth:`placement`)."""
+        k = views[a]
+        pk = self.p[k]
+        ii = self.probe_idx[k]
+        pts, nrm = pk.points[-1][ii], pk.normals[-1][ii]
+        on = np.zeros(ii.size, dtype=bool)
+        for b, m in enumerate(views):
+            if m == k:
+                continue
+            D = invert_rigid(poses[b]) @ poses[a]
+            q = pts @ D[:3, :3].T + D[:3, 3]
+            d, idx = self.trees[m].query(q, k=1, distance_upper_bound=2.0 * self.v0)
+            ok = np.isfinite(d)
+            pm, nm = self.p[m].points[-1], self.p[m].normals[-1]
+            j = idx[ok]
+            good = (np.abs(dot_rows(q[ok] - pm[j], nm[j])) < 0.5 * self.v0) & (
+                normals_agree(nrm[ok] @ D[:3, :3].T, nm[j], pk.signed and self.p[m].signed))
+            on[np.flatnonzero(ok)[good]] = True
+        return float(on.mean())
 
 
 def overlapping(prepared, T, members, dist) -> list[tuple[int, int]]:
@@ -144,7 +152,7 @@ def _mad(r: np.ndarray) -> float:
 
 
 def reliable_bands(prepared, T, pairs, dist_mm: float, min_points: int = 200,
-                   sample: int = 6000) -> list[bool]:
+                   sample: int = 6000, threads: int = 1) -> list[bool]:
     """Per view: whether its boundary band fits the other views as well as its interior.
 
     :func:`.features.boundary_band` points are left out of the joint step (Turk & Levoy
@@ -159,10 +167,14 @@ def reliable_bands(prepared, T, pairs, dist_mm: float, min_points: int = 200,
     the simulated propeller 0.85-0.97, where the band holds 31-43 % of the points and
     the blade edges and tips in it are what pins the screw motion along the blades
     (dropped: one 50 k point set converged 0.9 mm off along it, from the true poses too).
+    The views are measured on ``threads`` threads (:func:`.parallel.map_ordered`).
     """
-    trees = {k: cKDTree(prepared[k].points[-1]) for k in {k for ij in pairs for k in ij}}
-    out = []
-    for k, pk in enumerate(prepared):
+    used = sorted({k for ij in pairs for k in ij})
+    trees = dict(zip(used, map_ordered(lambda k: cKDTree(prepared[k].points[-1]), used, threads),
+                     strict=True))
+
+    def band_fits(k: int) -> bool:
+        pk = prepared[k]
         rb, ri = [], []
         step = max(1, pk.points[-1].shape[0] // sample)
         pts, nrm, band = pk.points[-1][::step], pk.normals[-1][::step], pk.boundary[::step]
@@ -177,16 +189,16 @@ def reliable_bands(prepared, T, pairs, dist_mm: float, min_points: int = 200,
             ok = np.isfinite(d)
             ok[ok] = ~pm.boundary[idx[ok]] & normals_agree(
                 nrm[ok] @ D[:3, :3].T, pm.normals[-1][idx[ok]], pk.signed and pm.signed)
-            r = np.sum((x[ok] - pm.points[-1][idx[ok]]) * pm.normals[-1][idx[ok]], axis=1)
+            r = dot_rows(x[ok] - pm.points[-1][idx[ok]], pm.normals[-1][idx[ok]])
             rb.append(r[band[ok]])
             ri.append(r[~band[ok]])
         if not rb:
-            out.append(False)
-            continue
+            return False
         b, i_ = np.concatenate(rb), np.concatenate(ri)
-        out.append(bool(b.size >= min_points and i_.size >= min_points
-                        and _mad(b) <= BAND_SPREAD_RATIO * _mad(i_)))
-    return out
+        return bool(b.size >= min_points and i_.size >= min_points
+                    and _mad(b) <= BAND_SPREAD_RATIO * _mad(i_))
+
+    return list(map_ordered(band_fits, range(len(prepared)), threads))
 
 
 class _Arrays:
@@ -311,7 +323,8 @@ def finish_selection(start: Start, prepared, prm, hints, v0, vf, inlier_mm):
     jr = None
     if jr1 is not None:  # keep the boundary bands that fit as well as the interior
         strong = [(s.i, s.j) for s in jr1.pairs if s.overlap >= prm.joint_min_overlap]
-        for k, ok in enumerate(reliable_bands(prepared, T, strong, 3.0 * vf)):
+        for k, ok in enumerate(reliable_bands(prepared, T, strong, 3.0 * vf,
+                                              threads=prm.threads)):
             if ok:
                 arr.bnd[k] = np.zeros_like(arr.bnd[k])
     for _ in range(len(prepared)):
