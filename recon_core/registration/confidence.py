@@ -155,14 +155,17 @@ def pair_confidence(
     T_a_b: np.ndarray,
     dist_mm: float,
     threshold: float = DEFAULT_THRESHOLD,
+    tree_a: cKDTree | None = None,
 ) -> Confidence:
     """Confidence of a pair registration: the normal matrix over its overlap.
 
     The correspondences are b's points (moved by ``T_a_b``) with a neighbour of a within
-    ``dist_mm``; the matrix uses a's points and normals there (a's frame).
+    ``dist_mm``; the matrix uses a's points and normals there (a's frame). ``tree_a``: a
+    k-d tree of ``points_a`` to reuse.
     """
     pb = np.asarray(points_b, dtype=np.float64) @ T_a_b[:3, :3].T + T_a_b[:3, 3]
-    d, idx = cKDTree(points_a).query(pb, k=1, distance_upper_bound=dist_mm)
+    tree = tree_a if tree_a is not None else cKDTree(points_a)
+    d, idx = tree.query(pb, k=1, distance_upper_bound=dist_mm)
     ok = np.isfinite(d)
     if ok.sum() < 6:
         raise ParameterError(f"only {int(ok.sum())} correspondences within {dist_mm} mm")

@@ -38,6 +38,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import View
+from .parallel import map_ordered
 from .quadric import roughness
 from .scanner import scanner_position
 
@@ -99,16 +100,19 @@ def voxel_for_count(points: np.ndarray, n_target: int, min_voxel: float = 0.0) -
 
 
 def choose_voxel_sizes(
-    views: list[View], coarse_points: int = 2500, fine_points: int = 20000
+    views: list[View], coarse_points: int = 2500, fine_points: int = 20000, threads: int = 1
 ) -> tuple[float, float]:
-    """The (coarse, fine) voxel edges (mm) shared by all views: medians over views."""
+    """The (coarse, fine) voxel edges (mm) shared by all views: medians over views
+    (each view's on one of ``threads`` threads, :func:`.parallel.map_ordered`)."""
     if not views:
         raise ParameterError("no views")
-    coarse, fine = [], []
-    for v in views:
+
+    def sizes(v: View) -> tuple[float, float]:
         s = estimate_spacing(v.points)
-        coarse.append(voxel_for_count(v.points, coarse_points, 3.0 * s))
-        fine.append(voxel_for_count(v.points, fine_points, 1.5 * s))
+        return (voxel_for_count(v.points, coarse_points, 3.0 * s),
+                voxel_for_count(v.points, fine_points, 1.5 * s))
+
+    coarse, fine = zip(*map_ordered(sizes, views, threads), strict=True)
     c, f = float(np.median(coarse)), float(np.median(fine))
     return c, min(f, c / 2.0)
 
@@ -164,6 +168,17 @@ class PreparedView:
     @property
     def centroid(self) -> np.ndarray:
         return self.points[-1].mean(axis=0)
+
+    def tree(self, level: int = -1) -> cKDTree:
+        """k-d tree of ``points[level]`` (default the fine level), built on first use and
+        kept: the pair, support and joint steps query the same levels again and again.
+        Not part of the shipped arrays (``to_npz_dict``); threads that ask at once may
+        each build one, identical."""
+        lvl = range(self.n_levels)[level]
+        cache = self.__dict__.setdefault("_trees", {})  # frozen: the fields stay as they are
+        if lvl not in cache:
+            cache[lvl] = cKDTree(self.points[lvl])
+        return cache[lvl]
 
     def to_npz_dict(self) -> dict[str, np.ndarray]:
         """Arrays for ``numpy.savez`` (the service ships prepared views between workers)."""

@@ -136,6 +136,7 @@ def joint_refine(
     noise_mm: float | None = None,
     surface: str = "quadric",
     threads: int = 1,
+    trees: list[cKDTree] | None = None,
 ) -> JointResult:
     """Refine all poses jointly (module docstring); returns the new ``T_world_view``.
 
@@ -168,6 +169,7 @@ def joint_refine(
         threads: threads for the per-view set-up and the per-pair-direction matching
             (:func:`.parallel.thread_count`; the result does not depend on it: the
             terms are summed in the serial order).
+        trees: per view a k-d tree of ``points`` to reuse (default: built here).
     """
     n = len(points)
     if not 0 <= ref < n:
@@ -180,7 +182,7 @@ def joint_refine(
 
     def target(k: int) -> tuple[Target, float]:
         p, nr = points[k], normals[k]
-        tr = cKDTree(p)
+        tr = cKDTree(p) if trees is None else trees[k]
         # the tangential reach of a target point: its spacing (median neighbour distance)
         tan = float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
         rough = roughness(p, nr, tr) if noise_mm is None else 0.0

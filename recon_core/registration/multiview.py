@@ -168,7 +168,8 @@ def _pair_report(pair_results, jr, T, reasons, prepared, vf, warnings,
         T_ij = invert_rigid(T[s.i]) @ T[s.j]
         try:
             return T_ij, pair_confidence(prepared[s.i].points[-1], prepared[s.i].normals[-1],
-                                         prepared[s.j].points[-1], T_ij, 2.0 * vf)
+                                         prepared[s.j].points[-1], T_ij, 2.0 * vf,
+                                         tree_a=prepared[s.i].tree())
         except ParameterError:
             return T_ij, None  # too few correspondences to judge
 
@@ -220,7 +221,7 @@ def register_views(
         raise ParameterError(f"need at least two views to register, got {len(views)}")
     t0 = time.perf_counter()
     report_progress(progress, 0.0, "choosing voxel sizes")
-    coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points)
+    coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points, prm.threads)
     prepared = []
     for k, p in enumerate(map_ordered(lambda v: prepare_view(v, coarse, fine, prm.n_levels),
                                       views, prm.threads)):

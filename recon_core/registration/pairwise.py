@@ -184,7 +184,8 @@ def _polish(a: PreparedView, b: PreparedView, sc: tuple, noise: float) -> tuple:
     sg = a.signed and b.signed
     jr = joint_refine([a.points[-1], b.points[-1]], [a.normals[-1], b.normals[-1]],
                       [np.eye(4), sc[4]], [(0, 1)], 0, 3.0 * v, 1.5 * v, 15, "tukey", 20000,
-                      None, 0, [a.boundary, b.boundary], signed=[sg, sg])
+                      None, 0, [a.boundary, b.boundary], signed=[sg, sg],
+                      trees=[a.tree(), b.tree()])
     T = jr.T_world_view[1]
     fit, ov, rmse, info, qual = evaluate(a.points[-1], a.normals[-1], b.points[-1],
                                          b.normals[-1], T, max(1.5 * v, 3.0 * noise), None, None,
@@ -192,12 +193,11 @@ def _polish(a: PreparedView, b: PreparedView, sc: tuple, noise: float) -> tuple:
     return (qual, fit, rmse, info, T, sc[5], ov)
 
 
-def _verify_level(a, b, lvl, hyps, noise, method, kernel, tree_a=None) -> list:
+def _verify_level(a, b, lvl, hyps, noise, method, kernel) -> list:
     """ICP every hypothesis on pyramid level ``lvl`` and score it, best first."""
     v = max(a.voxels_mm[lvl], b.voxels_mm[lvl])
     pa, na, pb, nb = a.points[lvl], a.normals[lvl], b.points[lvl], b.normals[lvl]
-    tree_a = tree_a if tree_a is not None else cKDTree(pa)
-    tree_b = cKDTree(pb)
+    tree_a, tree_b = a.tree(lvl), b.tree(lvl)
     max_d = max(2.0 * v, 4.0 * noise)
     scale = max(noise, v / 4.0) if lvl > 0 else None
     cap = 800 if lvl == 0 else 3000  # ICP sources: the scores use every point
@@ -325,7 +325,7 @@ def register_pair(
     if not 0 <= last < a.n_levels:
         raise ParameterError(f"finest_level must be in [0, {a.n_levels - 1}]")
     noise = max(a.noise_mm, b.noise_mm)
-    tree0 = cKDTree(a.points[0])
+    tree0 = a.tree(0)
     if T_init is not None:
         hyps = [(np.asarray(T_init, dtype=np.float64), "init")]
     else:
@@ -333,7 +333,7 @@ def register_pair(
     n_tried = len(hyps)
     if len(hyps) > screen:
         hyps = _screen(a, b, hyps, tree0, screen)
-    scored = _verify_level(a, b, 0, hyps, noise, method, kernel, tree0)
+    scored = _verify_level(a, b, 0, hyps, noise, method, kernel)
     if T_init is None and (not scored or scored[0][0] < QUALITY_TRIGGER):
         # FPFH found nothing convincing (smooth hull, symmetric part): add FGR and the
         # principal-axes hypotheses, screen and verify them too
@@ -341,7 +341,7 @@ def register_pair(
         n_tried += len(extra)
         n_fb = max(screen, FALLBACK_SCREEN)
         extra = _screen(a, b, extra, tree0, n_fb) if len(extra) > n_fb else extra
-        scored = sorted(scored + _verify_level(a, b, 0, extra, noise, method, kernel, tree0),
+        scored = sorted(scored + _verify_level(a, b, 0, extra, noise, method, kernel),
                         key=lambda s: -s[0])
     if not scored:
         return PairResult(i, j, np.eye(4), False, 0.0, float("inf"), 0.0, np.zeros((6, 6)),

@@ -28,7 +28,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ..errors import RegistrationError
 from ..types import dot_rows, invert_rigid, transform_points
@@ -64,7 +63,7 @@ class Support:
         self.p = prepared
         self.v0 = v0
         self.threads = threads  # over the views of a placement (the sum keeps its order)
-        self.trees = list(map_ordered(lambda p: cKDTree(p.points[-1]), prepared, threads))
+        self.trees = list(map_ordered(lambda p: p.tree(), prepared, threads))
         self.probe_idx = [probe_index(p) for p in prepared]
 
     def __call__(self, sel: GraphSelection) -> float:
@@ -107,7 +106,7 @@ class Support:
 def overlapping(prepared, T, members, dist) -> list[tuple[int, int]]:
     """Pairs among ``members`` whose fine probes lie within ``dist`` of each other at
     poses T (at least 5 % of either view's probes)."""
-    trees = {k: cKDTree(prepared[k].points[-1]) for k in members}
+    trees = {k: prepared[k].tree() for k in members}
     out = []
     for a, i in enumerate(members):
         for j in members[a + 1:]:
@@ -170,8 +169,7 @@ def reliable_bands(prepared, T, pairs, dist_mm: float, min_points: int = 200,
     The views are measured on ``threads`` threads (:func:`.parallel.map_ordered`).
     """
     used = sorted({k for ij in pairs for k in ij})
-    trees = dict(zip(used, map_ordered(lambda k: cKDTree(prepared[k].points[-1]), used, threads),
-                     strict=True))
+    trees = dict(zip(used, map_ordered(lambda k: prepared[k].tree(), used, threads), strict=True))
 
     def band_fits(k: int) -> bool:
         pk = prepared[k]
@@ -209,6 +207,7 @@ class _Arrays:
         self.nrm = [p.normals[-1] for p in prepared]
         self.bnd = [p.boundary for p in prepared]
         self.sgn = [p.signed for p in prepared]
+        self.trees = [p.tree() for p in prepared]
 
 
 def _first_pass(prepared, arr, T, members, ref, prm, v0, vf, inlier_mm) -> JointResult | None:
@@ -219,7 +218,8 @@ def _first_pass(prepared, arr, T, members, ref, prm, v0, vf, inlier_mm) -> Joint
     return joint_refine(arr.pts, arr.nrm, T, pairs, ref, v0, 1.5 * vf,
                         max(prm.joint_iterations // 2, 1), prm.robust_kernel,
                         max(prm.joint_samples_per_view // 4, 200), None, prm.seed, arr.bnd,
-                        inlier_mm, signed=arr.sgn, threads=prm.threads)
+                        inlier_mm, signed=arr.sgn, threads=prm.threads,
+                        trees=arr.trees)
 
 
 def _final_pass(arr, jr: JointResult, ref, prm, vf, inlier_mm) -> JointResult:
@@ -234,7 +234,8 @@ def _final_pass(arr, jr: JointResult, ref, prm, vf, inlier_mm) -> JointResult:
         return jr
     return joint_refine(arr.pts, arr.nrm, list(jr.T_world_view), strong, ref, 3.0 * vf, 1.5 * vf,
                         prm.joint_iterations, prm.robust_kernel, prm.joint_samples_per_view,
-                        None, prm.seed, arr.bnd, inlier_mm, signed=arr.sgn, threads=prm.threads)
+                        None, prm.seed, arr.bnd, inlier_mm, signed=arr.sgn, threads=prm.threads,
+                        trees=arr.trees)
 
 
 @dataclass
