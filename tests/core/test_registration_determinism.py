@@ -118,3 +118,35 @@ def test_ransac_with_no_inlier_at_all_is_quiet():
         warnings.simplefilter("error")
         out = ransac_hypotheses(pa, pb, corr, 1e-9, 20_000, 3, seed=1)
     assert isinstance(out, list)
+
+
+def test_dot_rows_is_the_numpy_sum_to_the_last_bit():
+    from recon_core.types import dot_rows
+
+    rng = np.random.default_rng(3)
+    for shape in [(1, 3), (601, 3), (40_001, 3), (7, 300, 3)]:
+        a, b = rng.normal(size=shape) * 1e3, rng.normal(size=shape)
+        np.testing.assert_array_equal(dot_rows(a, b), np.sum(a * b, axis=-1))
+        np.testing.assert_array_equal(np.sqrt(dot_rows(a, a)), np.linalg.norm(a, axis=-1))
+    a, b = rng.normal(size=(7, 300, 3)), rng.normal(size=(300, 3))  # broadcast, as in RANSAC
+    np.testing.assert_array_equal(dot_rows(a, b), np.sum(a * b, axis=-1))
+
+
+def test_patch_batches_claimed_in_order_fit_as_a_serial_run():
+    """The joint step claims its quadric patch batches in the serial order and fits them
+    on threads (recon_core.registration.matching): the coefficients equal ensure()'s."""
+    from recon_core.registration.quadric import fit_patches
+
+    rng = np.random.default_rng(4)
+    uv = rng.uniform(-50, 50, (5000, 2))
+    pts = np.column_stack([uv, 1e-3 * np.sum(uv**2, axis=1) + rng.normal(0, 0.05, 5000)])
+    nrm = np.tile([0.0, 0.0, 1.0], (5000, 1))
+    batches = [rng.integers(0, 5000, 800) for _ in range(4)]
+    serial, claimed = fit_patches(pts, nrm), fit_patches(pts, nrm)
+    for idx in batches:
+        serial.ensure(idx)
+    todo = [claimed.claim(idx) for idx in batches]
+    for t in reversed(todo):  # any order once claimed
+        claimed.fit(t)
+    np.testing.assert_array_equal(serial.coef, claimed.coef)
+    np.testing.assert_array_equal(serial.done, claimed.done)
