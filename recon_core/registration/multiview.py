@@ -110,8 +110,11 @@ def solve_multiview(
     t1 = time.perf_counter()
     inlier_mm = 2.5 * float(np.median([p.noise_mm for p in prepared]))
     best = None
-    for k_cfg, (_, sel) in enumerate(configs):  # the selections compared after pass 1
-        for st in start_selection(sel, prepared, prm, hints, v0, vf, inlier_mm):
+    starts = map_ordered(lambda sel: start_selection(sel, prepared, prm, hints, v0, vf,
+                                                     inlier_mm),
+                         [sel for _, sel in configs], prm.threads)
+    for k_cfg, sts in enumerate(starts):  # the selections compared after pass 1, in order
+        for st in sts:
             if best is None or st.score > best.score * 1.01:
                 best = st
         report_progress(progress, 0.5 * (k_cfg + 1) / len(configs), "joint refinement")
