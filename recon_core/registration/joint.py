@@ -46,7 +46,7 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import ProgressFn, dot_rows, invert_rigid, report_progress
-from .matching import Target, match_directions
+from .matching import PairStats, Target, match_directions, pair_statistics
 from .parallel import map_ordered
 from .quadric import fit_patches, roughness
 from .verify import normals_agree
@@ -81,17 +81,6 @@ def _weights(r: np.ndarray, scale: float, kernel: str) -> np.ndarray:
     if kernel == "none":
         return np.ones_like(r)
     raise ParameterError(f"unknown robust kernel {kernel!r}")
-
-
-@dataclass(frozen=True)
-class PairStats:
-    """Correspondence statistics of one pair at the final poses."""
-
-    i: int
-    j: int
-    overlap: float  # larger of the two inlier fractions
-    residual_mm: float  # RMS point-to-plane distance of the inliers
-    n_corr: int
 
 
 @dataclass(frozen=True)
@@ -189,9 +178,10 @@ def joint_refine(
         pat = fit_patches(p, nr, tr) if surface == "quadric" else None
         return Target(p, nr, tr, bnd[k], tan, pat), rough
 
-    tgt, rough = zip(*map_ordered(target, range(n), threads), strict=True)
+    made = list(map_ordered(target, range(n), threads))
+    tgt = [t for t, _ in made]
     trees = [t.tree for t in tgt]
-    floor = float(np.median(rough)) if noise_mm is None else float(noise_mm)
+    floor = float(np.median([r for _, r in made])) if noise_mm is None else float(noise_mm)
     subs, sub_n = [], []
     for k in range(n):
         if sources is not None:
@@ -246,7 +236,7 @@ def joint_refine(
         all_r = []
         src_w = [subs[k] @ T[k][:3, :3].T + T[k][:3, 3] for k in range(n)]
         nrm_w = [sub_n[k] @ T[k][:3, :3].T for k in range(n)]
-        found = match_directions([(src_w[s][cand[s, t]], t) for s, t in dirs], list(tgt), T,
+        found = match_directions([(src_w[s][cand[s, t]], t) for s, t in dirs], tgt, T,
                                  max_d, threads)
 
         matches = [m for m in map_ordered(
@@ -322,9 +312,9 @@ def joint_refine(
         if step < 1e-2 * scale:  # the views move by a hundredth of the noise
             converged = True
             break
-    stats, fit, rmse = _final_stats(tgt, subs, sub_n, T, pairs, max_d,
-                                    scale if inlier_mm is None else inlier_mm / 3.0, sgn, cand,
-                                    threads)
+    stats, fit, rmse = pair_statistics(tgt, subs, sub_n, T, pairs, max_d,
+                                       scale if inlier_mm is None else inlier_mm / 3.0, sgn,
+                                       cand, threads)
     src = [s_k if s_k.shape[0] else points[k] for k, s_k in enumerate(subs)]
     cen_all = np.array([T[k][:3, :3] @ src[k].mean(0) + T[k][:3, 3] for k in range(n)])
     rad_all = np.array([max(float(np.linalg.norm(src[k] - src[k].mean(0), axis=1).max()), 1e-9)
@@ -346,10 +336,10 @@ def _compatible(d: tuple):
             q_w[compat] - centre)
 
 
-def _blocks(m: tuple, scale: float, kernel: str, objective: str):
+def _blocks(match: tuple, scale: float, kernel: str, objective: str):
     """One direction's terms of the Gauss-Newton system from its :func:`_compatible`
     matches: (H_ss, H_tt, H_st, H_ts, g_s, g_t, summed weight, residuals)."""
-    _, _, r, n_w, p_w, n_s, q_w = m
+    _, _, r, n_w, p_w, n_s, q_w = match
     if objective == "symmetric":
         # Rusinkiewicz (2019): residual along the mean normal, both views move
         n_s = n_s * np.sign(dot_rows(n_s, n_w))[:, None]
@@ -366,35 +356,3 @@ def _blocks(m: tuple, scale: float, kernel: str, objective: str):
     aw = a * w[:, None]
     bw = b_t * w[:, None]
     return (aw.T @ a, bw.T @ b_t, aw.T @ b_t, bw.T @ a, aw.T @ r, bw.T @ r, float(w.sum()), r)
-
-
-def _final_stats(tgt, subs, sub_n, T, pairs, max_d, scale, sgn, cand, threads):
-    dirs = [(s, t) for i, j in pairs for s, t in ((i, j), (j, i))]
-    found = iter(match_directions(
-        [(subs[s][cand[s, t]] @ T[s][:3, :3].T + T[s][:3, 3], t) for s, t in dirs],
-        list(tgt), T, max_d, threads))
-    n = len(tgt)
-    matched = [np.zeros(s.shape[0], dtype=bool) for s in subs]
-    sq = np.zeros(n)
-    cnt = np.zeros(n)
-    out = []
-    inl = 3.0 * scale
-    for i, j in pairs:
-        fr, rs, m = [], [], 0
-        for s, t in ((i, j), (j, i)):
-            c = cand[s, t]
-            ok, r, n_w, _ = next(found)
-            nrm = sub_n[s][c] @ T[s][:3, :3].T
-            good = normals_agree(nrm[ok], n_w, sgn[s] and sgn[t]) & (np.abs(r) < inl)
-            sel = c[np.flatnonzero(ok)[good]]
-            matched[s][sel] = True
-            fr.append(sel.size / max(subs[s].shape[0], 1))
-            rs.append(r[good])
-            sq[s] += float(np.sum(r[good] ** 2))
-            cnt[s] += good.sum()
-            m += int(good.sum())
-        rr = np.concatenate(rs)
-        out.append(PairStats(i, j, float(max(fr)), float(np.sqrt(np.mean(rr**2))) if rr.size else float("inf"), m))
-    fit = np.array([m.mean() for m in matched])
-    rmse = np.where(cnt > 0, np.sqrt(sq / np.maximum(cnt, 1)), np.inf)
-    return tuple(out), fit, rmse

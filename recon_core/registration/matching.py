@@ -5,7 +5,8 @@ target point (within the correspondence distance, off the target's boundary band
 within the target's spacing of it along its tangent plane), and the target's plane or
 quadric patch there (:mod:`.quadric`). :func:`match_directions` matches a list of
 directions on threads (:func:`.parallel.map_ordered`: the k-d tree queries and the
-large array operations release the GIL), results in input order.
+large array operations release the GIL), results in input order;
+:func:`pair_statistics` sums them up per pair at the final poses.
 
 Bit-identical for every thread count: the quadric patches are fitted lazily, in
 batches, and a batch's median neighbour distance scales the fit's ridge term
@@ -25,6 +26,18 @@ from scipy.spatial import cKDTree
 from ..types import dot_rows, invert_rigid
 from .parallel import map_ordered
 from .quadric import Patches, surface_residuals
+from .verify import normals_agree
+
+
+@dataclass(frozen=True)
+class PairStats:
+    """Correspondence statistics of one pair at the final poses."""
+
+    i: int
+    j: int
+    overlap: float  # larger of the two inlier fractions
+    residual_mm: float  # RMS point-to-plane distance of the inliers
+    n_corr: int
 
 
 @dataclass(frozen=True)
@@ -113,3 +126,41 @@ def match_directions(sources: list[tuple[np.ndarray, int]], targets: list[Target
                                                 T_world_view[sources[k][1]],
                                                 Tinv[sources[k][1]]),
                             range(len(sources)), threads))
+
+
+def pair_statistics(tgt: list[Target], subs, sub_n, T, pairs, max_d: float, scale: float, sgn,
+                    cand, threads: int = 1):
+    """Correspondence statistics of the joint step's pairs at poses T: (PairStats per
+    pair, per view the share of its sources ``subs`` (normals ``sub_n``) matched within
+    3 ``scale`` of some view, per view the RMS residual of those), from the candidate
+    sources ``cand`` of each direction (``joint_refine``)."""
+    dirs = [(s, t) for i, j in pairs for s, t in ((i, j), (j, i))]
+    found = iter(match_directions(
+        [(subs[s][cand[s, t]] @ T[s][:3, :3].T + T[s][:3, 3], t) for s, t in dirs],
+        list(tgt), T, max_d, threads))
+    n = len(tgt)
+    matched = [np.zeros(s.shape[0], dtype=bool) for s in subs]
+    sq = np.zeros(n)
+    cnt = np.zeros(n)
+    out = []
+    inl = 3.0 * scale
+    for i, j in pairs:
+        fr, rs, m = [], [], 0
+        for s, t in ((i, j), (j, i)):
+            c = cand[s, t]
+            ok, r, n_w, _ = next(found)
+            nrm = sub_n[s][c] @ T[s][:3, :3].T
+            good = normals_agree(nrm[ok], n_w, sgn[s] and sgn[t]) & (np.abs(r) < inl)
+            sel = c[np.flatnonzero(ok)[good]]
+            matched[s][sel] = True
+            fr.append(sel.size / max(subs[s].shape[0], 1))
+            rs.append(r[good])
+            sq[s] += float(np.sum(r[good] ** 2))
+            cnt[s] += good.sum()
+            m += int(good.sum())
+        rr = np.concatenate(rs)
+        rms = float(np.sqrt(np.mean(rr**2))) if rr.size else float("inf")
+        out.append(PairStats(i, j, float(max(fr)), rms, m))
+    fit = np.array([m.mean() for m in matched])
+    rmse = np.where(cnt > 0, np.sqrt(sq / np.maximum(cnt, 1)), np.inf)
+    return tuple(out), fit, rmse

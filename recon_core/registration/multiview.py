@@ -32,7 +32,7 @@ from ..types import ProgressFn, View, invert_rigid, report_progress, transform_p
 from .confidence import pair_confidence, view_constraints
 from .features import PreparedView, choose_voxel_sizes, prepare_view
 from .graph import search_configurations
-from .joint import PairStats
+from .matching import PairStats
 from .pairwise import PairResult, register_pair
 from .parallel import map_ordered
 from .refine import Support, finish_selection, probe, start_selection
