@@ -66,7 +66,17 @@ class RegistrationParams(BaseModel):
         True, description="optimise a pose graph (line process) before the joint step"
     )
     joint_iterations: int = Field(
-        12, ge=0, le=100, description="Gauss-Newton steps of the joint refinement"
+        40,
+        ge=0,
+        le=100,
+        description="most Gauss-Newton steps of the final joint refinement (it stops when "
+        "a step moves no view by a hundredth of the noise; a view is reported converged "
+        "only then). On hulls the slide along the hull creeps: at 12 steps a good "
+        "registration (KCS, 120 k points per view, 0.7 mm) and a bad one (60 k, 9 mm) were "
+        "both still moving; at 40 the good one converges and the bad one does not",
+    )
+    joint_first_iterations: int = Field(
+        6, ge=1, le=100, description="Gauss-Newton steps of the joint step's first pass"
     )
     joint_samples_per_view: int = Field(
         30_000,

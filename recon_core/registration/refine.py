@@ -216,7 +216,7 @@ def _first_pass(prepared, arr, T, members, ref, prm, v0, vf, inlier_mm) -> Joint
     if prm.joint_iterations == 0 or not pairs:
         return None
     return joint_refine(arr.pts, arr.nrm, T, pairs, ref, v0, 1.5 * vf,
-                        max(prm.joint_iterations // 2, 1), prm.robust_kernel,
+                        min(prm.joint_first_iterations, prm.joint_iterations), prm.robust_kernel,
                         max(prm.joint_samples_per_view // 4, 200), None, prm.seed, arr.bnd,
                         inlier_mm, signed=arr.sgn, threads=prm.threads,
                         trees=arr.trees)
