@@ -28,6 +28,17 @@ from .pipeline_helpers import under_keel_stations
 from .registration_helpers import all_pair_errors
 
 
+def _kcs_scans(shared_data, points_per_view: int) -> list:
+    """The KCS stations (6 around, 3 under the keel), sigma 0.3 mm, 1 % outliers, hints
+    2 degrees and 20 mm off."""
+    V, F = syn.load_mesh(shared_data / "hull_kcs_model_obj/KCS_ship.obj", unit="m")
+    V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
+    stations = np.vstack([ring, under_keel_stations(V)])
+    return syn.simulate_scans(V, F, stations, points_per_view=points_per_view,
+                              noise_sigma_mm=0.3, outlier_fraction=0.01, seed=2,
+                              pose_hint_error=(2.0, 20.0))
+
+
 @pytest.mark.slow
 def test_kcs_hull_registers_from_rough_scan_poses_within_a_millimetre(shared_data):
     """Worst pair error (the brief's bar, :func:`.registration_helpers.pair_error`) at
@@ -36,11 +47,7 @@ def test_kcs_hull_registers_from_rough_scan_poses_within_a_millimetre(shared_dat
     the whole pipeline 0.74 mm."""
     from recon_core.registration import register_views
 
-    V, F = syn.load_mesh(shared_data / "hull_kcs_model_obj/KCS_ship.obj", unit="m")
-    V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
-    stations = np.vstack([ring, under_keel_stations(V)])
-    scans = syn.simulate_scans(V, F, stations, points_per_view=120_000, noise_sigma_mm=0.3,
-                               outlier_fraction=0.01, seed=2, pose_hint_error=(2.0, 20.0))
+    scans = _kcs_scans(shared_data, 120_000)
     views = [s.view for s in scans]
     assert all(v.T_world_view_hint is not None for v in views)
     res = register_views(views)
@@ -58,11 +65,7 @@ def test_kcs_hull_at_60k_points_per_view_is_reported_not_converged(shared_data):
     registered view not converged, and a warning), never a clean result."""
     from recon_core.registration import register_views
 
-    V, F = syn.load_mesh(shared_data / "hull_kcs_model_obj/KCS_ship.obj", unit="m")
-    V, F, ring = syn.mesh_scan_setup(V, F, n_views=6, seed=2)
-    stations = np.vstack([ring, under_keel_stations(V)])
-    scans = syn.simulate_scans(V, F, stations, points_per_view=60_000, noise_sigma_mm=0.3,
-                               outlier_fraction=0.01, seed=2, pose_hint_error=(2.0, 20.0))
+    scans = _kcs_scans(shared_data, 60_000)
     views = [s.view for s in scans]
     res = register_views(views)
     M = all_pair_errors([s.T_world_view for s in scans], res.T_world_view, views)
