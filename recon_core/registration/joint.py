@@ -83,6 +83,10 @@ def _weights(r: np.ndarray, scale: float, kernel: str) -> np.ndarray:
     raise ParameterError(f"unknown robust kernel {kernel!r}")
 
 
+#: The joint step has converged when a step moves no view by more than this share of
+#: the robust residual scale (the noise); the multi-view report quotes it.
+CONVERGED_STEP = 1e-2
+
 @dataclass(frozen=True)
 class JointResult:
     T_world_view: tuple[np.ndarray, ...]
@@ -311,7 +315,7 @@ def joint_refine(
         scale = max(1.4826 * mad, 1e-3 * min_dist_mm, floor)
         max_d = max(min_dist_mm, min(max_d, 3.0 * 4.685 * scale))
         report_progress(progress, it / iterations, f"joint refinement step {it}, {step:.2e} mm")
-        if step < 1e-2 * scale:  # the views move by a hundredth of the noise
+        if step < CONVERGED_STEP * scale:  # the views move by a hundredth of the noise
             converged = True
             break
     stats, fit, rmse = pair_statistics(tgt, subs, sub_n, T, pairs, max_d,

@@ -32,6 +32,7 @@ from ..types import ProgressFn, View, invert_rigid, report_progress, transform_p
 from .confidence import pair_confidence, view_constraints
 from .features import PreparedView, choose_voxel_sizes, prepare_view
 from .graph import search_configurations
+from .joint import CONVERGED_STEP
 from .matching import PairStats
 from .pairwise import PairResult, register_pair
 from .parallel import map_ordered
@@ -130,7 +131,7 @@ def solve_multiview(
     if jr is not None and not jr.converged:
         warnings.append(f"joint refinement stopped after {jr.iterations} steps still moving "
                         f"({jr.last_step_mm:.3g} mm in the last step; it converges below "
-                        f"{1e-2 * jr.scale_mm:.2g} mm): the registered views are reported "
+                        f"{CONVERGED_STEP * jr.scale_mm:.2g} mm): the registered views are reported "
                         "as not converged")
     views_out = []
     for k in range(n_views):
