@@ -257,7 +257,12 @@ def _fpfh(points: np.ndarray, normals: np.ndarray, radius: float) -> np.ndarray:
     return np.asarray(feat.data).T.copy()
 
 
-def boundary_band(points: np.ndarray, normals: np.ndarray, width_mm: float, k: int = 16) -> np.ndarray:
+#: neighbours of a fine point in the boundary test (:func:`boundary_band`)
+BAND_K = 16
+
+
+def boundary_band(points: np.ndarray, normals: np.ndarray, width_mm: float, k: int = BAND_K,
+                  neighbours: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """(N,) bool: points within ``width_mm`` of the cloud's boundary (silhouette, holes).
 
     A point is on the boundary when the centroid of its k neighbours, projected on its
@@ -266,10 +271,14 @@ def boundary_band(points: np.ndarray, normals: np.ndarray, width_mm: float, k: i
     reliable (grazing incidence, edge curl), and nearest-plane pairs that end on the
     other view's boundary are biased: Turk & Levoy (1994, "Zippered polygon meshes from
     range images", section 4) drop such pairs from ICP, and so does :mod:`.joint`.
+    ``neighbours``: (distances, indices) of every point's k + 1 nearest points (itself
+    first), if known.
     """
     kk = min(k, points.shape[0] - 1)
-    tree = cKDTree(points)
-    d, idx = tree.query(points, k=kk + 1)
+    if neighbours is not None and neighbours[1].shape[1] == kk + 1:
+        d, idx = neighbours
+    else:
+        d, idx = cKDTree(points).query(points, k=kk + 1)
     shift = points[idx[:, 1:]].mean(axis=1) - points
     shift -= np.sum(shift * normals, axis=1)[:, None] * normals
     edge = np.linalg.norm(shift, axis=1) > 0.3 * d[:, 1:].mean(axis=1)
@@ -328,7 +337,11 @@ def prepare_view(
         lvl_pts.append(p)
         lvl_nrm.append(n)
     fpfh = _fpfh(lvl_pts[0], lvl_nrm[0], 5.0 * voxels[0])
-    return PreparedView(
+    # the fine level's tree and neighbours, shared by the noise level, the boundary band
+    # and (cached) the pair and joint steps
+    fine_tree = cKDTree(lvl_pts[-1])
+    near = fine_tree.query(lvl_pts[-1], k=min(BAND_K, lvl_pts[-1].shape[0] - 1) + 1)
+    prepared = PreparedView(
         name=view.name,
         spacing_mm=spacing,
         diameter_mm=bbox_diagonal(pts),
@@ -337,8 +350,10 @@ def prepare_view(
         points=tuple(lvl_pts),
         normals=tuple(lvl_nrm),
         fpfh=fpfh,
-        noise_mm=roughness(lvl_pts[-1], lvl_nrm[-1], m=None),
+        noise_mm=roughness(lvl_pts[-1], lvl_nrm[-1], m=None, neighbours=near[1]),
         oriented_by=how,
-        boundary=boundary_band(lvl_pts[-1], lvl_nrm[-1], 2.5 * voxels[-1]),
+        boundary=boundary_band(lvl_pts[-1], lvl_nrm[-1], 2.5 * voxels[-1], BAND_K, near),
         scanner_mm=scanner,
     )
+    prepared.__dict__["_trees"] = {len(voxels) - 1: fine_tree}  # the cache of :meth:`tree`
+    return prepared

@@ -24,12 +24,12 @@ from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
 from ..types import dot_rows
-from .joint import exp_se3
+from .joint import exp_se3_batch
 from .verify import normals_agree
 
 
-def robust_weights(r: np.ndarray, scale: float, kernel: str) -> np.ndarray:
-    """IRLS weights of an M-estimator for residuals r at scale s."""
+def robust_weights(r: np.ndarray, scale: float | np.ndarray, kernel: str) -> np.ndarray:
+    """IRLS weights of an M-estimator for residuals r at scale s (broadcast against r)."""
     if kernel == "tukey":
         u = np.minimum(np.abs(r) / (4.685 * scale), 1.0)
         return (1.0 - u**2) ** 2
@@ -62,6 +62,9 @@ def icp_point_to_plane(
     Args:
         target, target_normals: (N, 3) target points and unit normals.
         source: (M, 3) source points.
+        T_init: (4, 4) initial pose, or (H, 4, 4) for H independent runs from H starts
+            (hypotheses), refined together: one k-d tree query and one batched solve
+            per iteration for all of them, each stopping on its own; returns (H, 4, 4).
         max_dist_mm: nearest neighbours farther than this are not paired.
         scale_mm: robust scale (None: MAD of each iteration's residuals).
         damping: mu of the LM term (0: plain Gauss-Newton).
@@ -72,45 +75,85 @@ def icp_point_to_plane(
             ``signed``: both views' normals face their scanners, see :mod:`.verify`).
     """
     tr = tree if tree is not None else cKDTree(target)
-    T = np.asarray(T_init, dtype=np.float64).copy()
+    T0 = np.asarray(T_init, dtype=np.float64)
+    T = T0.reshape(-1, 4, 4).copy()
+    m = source.shape[0]
+    live = np.arange(T.shape[0])  # the runs still iterating
     for _ in range(max_iter):
-        p = source @ T[:3, :3].T + T[:3, 3]
-        d, idx = tr.query(p, k=1, distance_upper_bound=max_dist_mm)
+        if live.size == 0:
+            break
+        R = np.swapaxes(T[live, :3, :3], 1, 2)  # (A, 3, 3) transposed rotations
+        p = np.matmul(source[None], R) + T[live, None, :3, 3]  # (A, M, 3)
+        d, idx = tr.query(p.reshape(-1, 3), k=1, distance_upper_bound=max_dist_mm)
         ok = np.isfinite(d)
+        idx = np.where(ok, idx, 0)
+        q, n = target[idx], target_normals[idx]
         if source_normals is not None:
-            ok[ok] = normals_agree(source_normals[ok] @ T[:3, :3].T, target_normals[idx[ok]],
-                                   signed)
-        if ok.sum() < 6:
+            ok &= normals_agree(np.matmul(source_normals[None], R).reshape(-1, 3), n, signed)
+        ok = ok.reshape(-1, m)
+        enough = ok.sum(axis=1) >= 6
+        if not enough.all():  # too few pairs left: that run stops where it is
+            live, ok, p = live[enough], ok[enough], p[enough]
+            q, n = q.reshape(-1, m, 3)[enough], n.reshape(-1, m, 3)[enough]
+            if live.size == 0:
+                break
+        q, n = q.reshape(-1, m, 3), n.reshape(-1, m, 3)
+        r = np.einsum("amk,amk->am", p - q, n)
+        if scale_mm:
+            s = np.full(live.size, float(scale_mm))
+        else:
+            s = np.maximum(1.4826 * _row_medians(np.abs(r), ok), 1e-9)
+        w = np.where(ok, robust_weights(r, s[:, None], kernel), 0.0)
+        cnt = ok.sum(axis=1)[:, None]
+        c = np.einsum("am,amk->ak", ok.astype(np.float64), q) / cnt  # overlap centroids
+        qc = q - c[:, None]
+        rho2 = np.einsum("am,amk,amk->a", ok.astype(np.float64), qc, qc) / cnt[:, 0]
+        pc = p - c[:, None]
+        a = np.empty(pc.shape[:2] + (6,))  # (A, M, 6): [(p - c) x n, n]
+        a[..., 0] = pc[..., 1] * n[..., 2] - pc[..., 2] * n[..., 1]
+        a[..., 1] = pc[..., 2] * n[..., 0] - pc[..., 0] * n[..., 2]
+        a[..., 2] = pc[..., 0] * n[..., 1] - pc[..., 1] * n[..., 0]
+        a[..., 3:] = n
+        aw = a * w[:, :, None]
+        H = np.matmul(np.swapaxes(aw, 1, 2), a)
+        g = np.einsum("ami,am->ai", aw, r)
+        mu = damping * w.sum(axis=1)
+        H[:, [0, 1, 2], [0, 1, 2]] += (rho2 * mu)[:, None]
+        H[:, [3, 4, 5], [3, 4, 5]] += mu[:, None]
+        xi, solved = _solve_each(H, -g)
+        live, xi, c, rho2 = live[solved], xi[solved], c[solved], rho2[solved]
+        if live.size == 0:
             break
-        q = target[idx[ok]]
-        n = target_normals[idx[ok]]
-        p = p[ok]
-        r = dot_rows(p - q, n)
-        s = scale_mm if scale_mm else max(1.4826 * float(np.median(np.abs(r))), 1e-9)
-        w = robust_weights(r, s, kernel)
-        c = q.mean(axis=0)
-        qc = q - c
-        rho2 = float(np.mean(dot_rows(qc, qc)))
-        pc = p - c
-        a = np.empty((r.size, 6))
-        a[:, 0] = pc[:, 1] * n[:, 2] - pc[:, 2] * n[:, 1]
-        a[:, 1] = pc[:, 2] * n[:, 0] - pc[:, 0] * n[:, 2]
-        a[:, 2] = pc[:, 0] * n[:, 1] - pc[:, 1] * n[:, 0]
-        a[:, 3:] = n
-        aw = a * w[:, None]
-        H = aw.T @ a
-        g = aw.T @ r
-        D = np.diag([rho2, rho2, rho2, 1.0, 1.0, 1.0]) * (damping * w.sum())
-        try:
-            xi = np.linalg.solve(H + D, -g)
-        except np.linalg.LinAlgError:
-            break
-        C = np.eye(4)
-        C[:3, 3] = c
-        Ci = np.eye(4)
-        Ci[:3, 3] = -c
-        T = C @ exp_se3(xi) @ Ci @ T
-        if np.linalg.norm(xi[:3]) * np.sqrt(rho2) + np.linalg.norm(xi[3:]) < tol * np.sqrt(rho2):
-            break
-    return T
+        C = np.tile(np.eye(4), (live.size, 1, 1))
+        C[:, :3, 3] = c
+        Ci = np.tile(np.eye(4), (live.size, 1, 1))
+        Ci[:, :3, 3] = -c
+        T[live] = C @ exp_se3_batch(xi) @ Ci @ T[live]
+        rho = np.sqrt(rho2)
+        moved = np.linalg.norm(xi[:, :3], axis=1) * rho + np.linalg.norm(xi[:, 3:], axis=1)
+        live = live[moved >= tol * rho]
+    return T.reshape(T0.shape)
 
+
+def _row_medians(x: np.ndarray, ok: np.ndarray) -> np.ndarray:
+    """(A,) median of each row of x (A, M) over its entries where ok (at least one)."""
+    xs = np.sort(np.where(ok, x, np.inf), axis=1)
+    k = ok.sum(axis=1)
+    rows = np.arange(x.shape[0])
+    return 0.5 * (xs[rows, (k - 1) // 2] + xs[rows, k // 2])
+
+
+def _solve_each(H: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Solutions of the (A, 6, 6) systems and which of them were solvable (A,) bool."""
+    try:
+        return np.linalg.solve(H, b[:, :, None])[:, :, 0], np.ones(H.shape[0], dtype=bool)
+    except np.linalg.LinAlgError:  # one singular system: solve them one by one
+        x = np.zeros_like(b)
+        ok = np.zeros(H.shape[0], dtype=bool)
+        for k in range(H.shape[0]):
+            try:
+                x[k] = np.linalg.solve(H[k], b[k])
+                ok[k] = True
+            except np.linalg.LinAlgError:
+                pass
+        return x, ok

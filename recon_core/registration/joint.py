@@ -38,7 +38,8 @@ the Gauss-Newton information along the slide 8 times too large, the joint step p
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from functools import partial
 
 import numpy as np
@@ -48,24 +49,34 @@ from ..errors import ParameterError
 from ..types import ProgressFn, dot_rows, invert_rigid, report_progress
 from .matching import PairStats, Target, match_directions, pair_statistics
 from .parallel import map_ordered
-from .quadric import fit_patches, roughness
+from .quadric import Patches, fit_patches, roughness
 from .verify import normals_agree
 
 
 def exp_se3(xi: np.ndarray) -> np.ndarray:
     """(4, 4) rigid motion of a twist (omega, v) (Rodrigues' formula for the rotation)."""
-    w, v = xi[:3], xi[3:]
-    th = float(np.linalg.norm(w))
-    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-    if th < 1e-12:
-        R = np.eye(3) + K
-        V = np.eye(3) + 0.5 * K
-    else:
-        R = np.eye(3) + np.sin(th) / th * K + (1 - np.cos(th)) / th**2 * K @ K
-        V = np.eye(3) + (1 - np.cos(th)) / th**2 * K + (th - np.sin(th)) / th**3 * K @ K
-    T = np.eye(4)
-    T[:3, :3] = R
-    T[:3, 3] = V @ v
+    return exp_se3_batch(np.asarray(xi, dtype=np.float64)[None])[0]
+
+
+def exp_se3_batch(xi: np.ndarray) -> np.ndarray:
+    """(A, 4, 4) rigid motions of (A, 6) twists (omega, v), see :func:`exp_se3`."""
+    w, v = xi[:, :3], xi[:, 3:]
+    th = np.sqrt(np.einsum("ij,ij->i", w, w))
+    K = np.zeros((xi.shape[0], 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -w[:, 2], w[:, 1], -w[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = w[:, 2], -w[:, 1], w[:, 0]
+    KK = K @ K
+    small = th < 1e-12  # first order: R = I + K, V = I + K / 2
+    t = np.where(small, 1.0, th)
+    a = np.where(small, 1.0, np.sin(t) / t)[:, None, None]
+    b = np.where(small, 0.0, (1.0 - np.cos(t)) / t**2)[:, None, None]
+    c = np.where(small, 0.0, (t - np.sin(t)) / t**3)[:, None, None]
+    bv = np.where(small[:, None, None], 0.5, b)
+    eye = np.eye(3)
+    T = np.zeros((xi.shape[0], 4, 4))
+    T[:, :3, :3] = eye + a * K + b * KK
+    T[:, :3, 3] = np.einsum("aij,aj->ai", eye + bv * K + c * KK, v)
+    T[:, 3, 3] = 1.0
     return T
 
 
@@ -105,6 +116,9 @@ class JointResult:
     view_radius: np.ndarray | None = None  # (n,) largest sample distance from it (mm)
     ref: int = 0
     last_step_mm: float = 0.0  # how far the last step moved any view (mm)
+    # the targets' quadric patches (fitted where correspondences landed), for a later
+    # pass on the same points (``patches=``)
+    patches: tuple[Patches | None, ...] | None = field(default=None, repr=False, compare=False)
 
 
 def joint_refine(
@@ -131,6 +145,7 @@ def joint_refine(
     surface: str = "quadric",
     threads: int = 1,
     trees: list[cKDTree] | None = None,
+    patches: Sequence[Patches | None] | None = None,
 ) -> JointResult:
     """Refine all poses jointly (module docstring); returns the new ``T_world_view``.
 
@@ -164,6 +179,8 @@ def joint_refine(
             (:func:`.parallel.thread_count`; the result does not depend on it: the
             terms are summed in the serial order).
         trees: per view a k-d tree of ``points`` to reuse (default: built here).
+        patches: per view the quadric patches of ``points`` to reuse (an earlier pass's
+            :attr:`JointResult.patches`; their fits are kept and extended here).
     """
     n = len(points)
     if not 0 <= ref < n:
@@ -180,7 +197,10 @@ def joint_refine(
         # the tangential reach of a target point: its spacing (median neighbour distance)
         tan = float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
         rough = roughness(p, nr, tr) if noise_mm is None else 0.0
-        pat = fit_patches(p, nr, tr) if surface == "quadric" else None
+        pat = None
+        if surface == "quadric":
+            pat = patches[k] if patches is not None and patches[k] is not None else \
+                fit_patches(p, nr, tr)
         return Target(p, nr, tr, bnd[k], tan, pat), rough
 
     made = list(map_ordered(target, range(n), threads))
@@ -326,7 +346,7 @@ def joint_refine(
     rad_all = np.array([max(float(np.linalg.norm(src[k] - src[k].mean(0), axis=1).max()), 1e-9)
                         for k in range(n)])
     return JointResult(tuple(T), converged, it, scale, stats, fit, rmse, H_last, W_last,
-                       centre, cen_all, rad_all, ref, step)
+                       centre, cen_all, rad_all, ref, step, tuple(t.patches for t in tgt))
 
 
 def _compatible(d: tuple):

@@ -204,10 +204,16 @@ def _verify_level(a, b, lvl, hyps, noise, method, kernel) -> list:
     stride = max(1, int(np.ceil(pb.shape[0] / cap)))
     pb_icp, nb_icp = pb[::stride], nb[::stride]
     sg = a.signed and b.signed
+    iters = 12 if lvl else 8
+    if method == "point_to_plane" and hyps:  # all hypotheses in one batched ICP
+        refined = list(icp_point_to_plane(pa, na, pb_icp, np.array([T for T, _ in hyps]),
+                                          max_d, iters, kernel, scale, 1e-3, tree_a,
+                                          source_normals=nb_icp, signed=sg))
+    else:
+        refined = [icp_refine(pa, na, pb_icp, nb_icp, T, max_d, method, kernel, scale, iters,
+                              tree_a, sg) for T, _ in hyps]
     scored = []
-    for T, origin in hyps:
-        T2 = icp_refine(pa, na, pb_icp, nb_icp, T, max_d, method, kernel, scale,
-                        12 if lvl else 8, tree_a, sg)
+    for T2, (_, origin) in zip(refined, hyps, strict=True):
         fit, ov, rmse, info, qual = evaluate(pa, na, pb, nb, T2, max(1.5 * v, 3.0 * noise),
                                              tree_a, tree_b, max(v / 4.0, 3.0 * noise),
                                              max(noise, v / 8.0), sg)
@@ -275,14 +281,19 @@ def _screen(a: PreparedView, b: PreparedView, hyps, tree_a: cKDTree, n_best: int
     stride = max(1, int(np.ceil(pb.shape[0] / 400)))
     sub, sub_n = pb[::stride], b.normals[0][::stride]
     sg = a.signed and b.signed
-    scored = []
-    for T, origin in hyps:
-        T2 = icp_point_to_plane(a.points[0], a.normals[0], sub, T, 2.0 * v, 5, "tukey", v / 4.0,
-                                1e-3, tree_a, source_normals=sub_n, signed=sg)
-        d, idx = tree_a.query(sub @ T2[:3, :3].T + T2[:3, 3], k=1, distance_upper_bound=v)
-        ok = np.isfinite(d)
-        ok[ok] = normals_agree(sub_n[ok] @ T2[:3, :3].T, a.normals[0][idx[ok]], sg)
-        scored.append((float(ok.mean()), T2, origin))
+    if not hyps:
+        return []
+    T2 = icp_point_to_plane(a.points[0], a.normals[0], sub, np.array([T for T, _ in hyps]),
+                            2.0 * v, 5, "tukey", v / 4.0, 1e-3, tree_a, source_normals=sub_n,
+                            signed=sg)
+    Rt = np.swapaxes(T2[:, :3, :3], 1, 2)
+    d, idx = tree_a.query((np.matmul(sub[None], Rt) + T2[:, None, :3, 3]).reshape(-1, 3), k=1,
+                          distance_upper_bound=v)
+    ok = np.isfinite(d)
+    idx = np.where(ok, idx, 0)
+    ok &= normals_agree(np.matmul(sub_n[None], Rt).reshape(-1, 3), a.normals[0][idx], sg)
+    share = ok.reshape(len(hyps), -1).mean(axis=1)
+    scored = [(float(share[k]), T2[k], origin) for k, (_, origin) in enumerate(hyps)]
     scored.sort(key=lambda s: -s[0])
     return [(T, o) for _, T, o in scored[:n_best]]
 

@@ -115,18 +115,22 @@ def surface_residuals(p: np.ndarray, q: np.ndarray, idx: np.ndarray,
 
 
 def roughness(points: np.ndarray, normals: np.ndarray, tree: cKDTree | None = None,
-              k: int = 12, m: int | None = 2000) -> float:
+              k: int = 12, m: int | None = 2000, neighbours: np.ndarray | None = None) -> float:
     """Robust RMS distance (mm) of about ``m`` of the points (strided; None: all of them)
     from the plane through their k nearest neighbours' centroid along their normal
     (:attr:`.features.PreparedView.noise_mm` is this over all the fine points): the scale
     below which a point-to-plane residual says nothing about the poses (noise, voxel
-    quantisation, curvature at the point spacing)."""
+    quantisation, curvature at the point spacing). ``neighbours``: with ``m`` None, the
+    (N, >= k + 1) nearest-neighbour indices of every point (itself first), if known."""
     k = min(k, points.shape[0] - 1)
     if k < 1:
         return 0.0
-    tree = tree if tree is not None else cKDTree(points)
     step = 1 if m is None else max(1, points.shape[0] // m)
     probe, nrm = points[::step], normals[::step]
-    _, idx = tree.query(probe, k=k + 1)
+    if neighbours is not None and step == 1 and neighbours.shape[1] > k:
+        idx = neighbours[:, : k + 1]
+    else:
+        tree = tree if tree is not None else cKDTree(points)
+        _, idx = tree.query(probe, k=k + 1)
     c = points[idx[:, 1:]].mean(axis=1)
     return float(1.4826 * np.median(np.abs(dot_rows(probe - c, nrm))))

@@ -235,7 +235,7 @@ def _final_pass(arr, jr: JointResult, ref, prm, vf, inlier_mm) -> JointResult:
     return joint_refine(arr.pts, arr.nrm, list(jr.T_world_view), strong, ref, 3.0 * vf, 1.5 * vf,
                         prm.joint_iterations, prm.robust_kernel, prm.joint_samples_per_view,
                         None, prm.seed, arr.bnd, inlier_mm, signed=arr.sgn, threads=prm.threads,
-                        trees=arr.trees)
+                        trees=arr.trees, patches=jr.patches)
 
 
 @dataclass
