@@ -225,10 +225,31 @@ def _pcd(points: np.ndarray, normals: np.ndarray | None = None) -> o3d.geometry.
     return pc
 
 
-def _normals(points: np.ndarray, radius: float) -> np.ndarray:
-    pc = _pcd(points)
-    pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius, max_nn=30))
-    return np.asarray(pc.normals).copy()
+def _tcloud(points: np.ndarray, normals: np.ndarray | None = None) -> o3d.t.geometry.PointCloud:
+    """Open3D's tensor cloud: its normals and their orientation give the legacy API's
+    (normals to 1e-9 and up to sign; the same orientation from the same normals), the
+    normals in 2/3 of the time (33 against 46 ms for 20 k points), and it releases the
+    GIL, so that views prepared on threads overlap."""
+    pc = o3d.t.geometry.PointCloud(o3d.core.Tensor(np.ascontiguousarray(points, np.float64)))
+    if normals is not None:
+        pc.point.normals = o3d.core.Tensor(np.ascontiguousarray(normals, np.float64))
+    return pc
+
+
+def _normals(points: np.ndarray, radius: float, legacy: bool = False) -> np.ndarray:
+    """Unit normals (unoriented) over the neighbours within ``radius`` (at most 30).
+
+    ``legacy``: Open3D's legacy API. Its normals differ from the tensor API's in the last
+    bits, and FPFH histograms are not continuous in the normals (a neighbour crosses a
+    bin): the coarse level, which the features are computed on, keeps them.
+    """
+    if legacy:
+        pc = _pcd(points)
+        pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius, max_nn=30))
+        return np.asarray(pc.normals).copy()
+    pc = _tcloud(points)
+    pc.estimate_normals(max_nn=30, radius=radius)
+    return pc.point.normals.numpy().copy()
 
 
 def _towards(pts: np.ndarray, nrm: np.ndarray, scanner: np.ndarray) -> np.ndarray:
@@ -242,15 +263,16 @@ def _orient_coarse(view: View, pts: np.ndarray, nrm: np.ndarray) -> tuple[np.nda
         _, idx = cKDTree(view.points).query(pts, k=1)
         ref = np.asarray(view.normals, dtype=np.float64)[idx]
         return np.where((np.sum(nrm * ref, 1) < 0)[:, None], -nrm, nrm), "view_normals"
-    pc = _pcd(pts, nrm)
+    pc = _tcloud(pts, nrm)
     pc.orient_normals_consistent_tangent_plane(10)
-    n2 = np.asarray(pc.normals).copy()
+    n2 = pc.point.normals.numpy().copy()
     if np.mean(np.sum(n2 * (pts - pts.mean(0)), 1) > 0) < 0.5:
         n2 = -n2
     return n2, "propagation"
 
 
 def _fpfh(points: np.ndarray, normals: np.ndarray, radius: float) -> np.ndarray:
+    # the legacy API: the tensor one's features differed on one bunny view by a bin
     feat = o3d.pipelines.registration.compute_fpfh_feature(
         _pcd(points, normals), o3d.geometry.KDTreeSearchParamHybrid(radius=radius, max_nn=100)
     )
@@ -326,7 +348,7 @@ def prepare_view(
             raise ParameterError(
                 f"view {view.name!r}: only {p.shape[0]} points left at voxel {v:.3g} mm"
             )
-        n = _normals(p, 2.5 * v)
+        n = _normals(p, 2.5 * v, legacy=i == 0)
         if scanner is not None:
             n = _towards(p, n, scanner)
         elif i == 0:
