@@ -247,9 +247,9 @@ def _normals(points: np.ndarray, radius: float, legacy: bool = False) -> np.ndar
         pc = _pcd(points)
         pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius, max_nn=30))
         return np.asarray(pc.normals).copy()
-    pc = _tcloud(points)
-    pc.estimate_normals(max_nn=30, radius=radius)
-    return pc.point.normals.numpy().copy()
+    tpc = _tcloud(points)
+    tpc.estimate_normals(max_nn=30, radius=radius)
+    return tpc.point.normals.numpy().copy()
 
 
 def _towards(pts: np.ndarray, nrm: np.ndarray, scanner: np.ndarray) -> np.ndarray:
@@ -263,9 +263,9 @@ def _orient_coarse(view: View, pts: np.ndarray, nrm: np.ndarray) -> tuple[np.nda
         _, idx = cKDTree(view.points).query(pts, k=1)
         ref = np.asarray(view.normals, dtype=np.float64)[idx]
         return np.where((np.sum(nrm * ref, 1) < 0)[:, None], -nrm, nrm), "view_normals"
-    pc = _tcloud(pts, nrm)
-    pc.orient_normals_consistent_tangent_plane(10)
-    n2 = pc.point.normals.numpy().copy()
+    tpc = _tcloud(pts, nrm)
+    tpc.orient_normals_consistent_tangent_plane(10)
+    n2 = tpc.point.normals.numpy().copy()
     if np.mean(np.sum(n2 * (pts - pts.mean(0)), 1) > 0) < 0.5:
         n2 = -n2
     return n2, "propagation"

@@ -23,7 +23,6 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..errors import ParameterError
-from ..types import dot_rows
 from .joint import exp_se3_batch
 from .verify import normals_agree
 
