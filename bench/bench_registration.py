@@ -1,6 +1,6 @@
 """Registration benchmark: ours against a tutorial-style Open3D multiway pipeline.
 
-    .venv/bin/python bench/bench_registration.py [--repeats 3] [--skip-1m] [--quick]
+    .venv/bin/python bench/bench_registration.py [--repeats 3] [--skip-1m | --only-1m] [--quick]
 
 Cases (each timed in this process, medians of repeats, ratios against the baseline):
 
@@ -184,8 +184,13 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--skip-1m", action="store_true")
     ap.add_argument("--quick", action="store_true", help="bunny only, one repeat")
+    ap.add_argument("--only-1m", action="store_true", help="the 6 x 1 M case only")
     args = ap.parse_args()
     rows = []
+    if args.only_1m:
+        rows.append(case_steps_1m(1))
+        _print_and_save(rows)
+        return
     views, truth = bunny_views(SHARED)
     rows.append(case_multiview("bunny 10 scans", views, truth, 1 if args.quick else args.repeats))
     if not args.quick:
@@ -193,6 +198,10 @@ def main() -> None:
         rows.append(case_multiview("propeller 5 x 100k", pv, pt, args.repeats, n_turns=4))
         if not args.skip_1m:
             rows.append(case_steps_1m(1))
+    _print_and_save(rows)
+
+
+def _print_and_save(rows: list[dict]) -> None:
     print(f"{'case':28s} {'ours s':>8s} {'base s':>8s} {'ratio':>6s} {'ours max/med mm':>16s} "
           f"{'base max/med mm':>16s}")
     for r in rows:

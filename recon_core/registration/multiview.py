@@ -40,6 +40,17 @@ from .refine import Support, finish_selection, probe, start_selection
 from .results import MultiViewResult, PairRegistration, ViewRegistration
 
 
+#: a pair hypothesis whose quality is below this share of its overlap is contradicted by
+#: its near misses (:func:`.verify.evaluate`) and joins nothing. On the 6-view simulated
+#: propeller (100 k or 1 M points per view), whose two halves share only thin edges, no
+#: pair found the right placement between them (true overlaps 0.00-0.22), and wrong
+#: hypotheses with quality 0.14-0.37 of their overlap merged the halves 230-250 mm apart
+#: with every view reported converged; the right placements of the same pairs score
+#: 0.64-0.88 of their overlap, well-overlapping pairs 0.8-0.9. Now the half that cannot
+#: be joined is reported failed
+CONTRADICTED = 0.4
+
+
 def candidate_pairs(
     prepared: list[PreparedView],
     hints: list[np.ndarray] | None = None,
@@ -94,7 +105,8 @@ def solve_multiview(
         if not (0 <= pr.i < n_views and 0 <= pr.j < n_views) or pr.i == pr.j:
             raise ParameterError(f"pair result with bad indices ({pr.i}, {pr.j})")
         for h_idx, h in enumerate(pr.alternatives):
-            if h.overlap < prm.min_overlap or h.quality < 0.5 * prm.min_overlap:
+            if (h.overlap < prm.min_overlap or h.quality < 0.5 * prm.min_overlap
+                    or h.quality < CONTRADICTED * h.overlap):
                 continue  # too small, or contradicted by near misses (verify.evaluate)
             if pr.i < pr.j:
                 cands.append((h.quality, pr.i, pr.j, h_idx, h.T_a_b, h.information))
