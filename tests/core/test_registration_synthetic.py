@@ -241,3 +241,27 @@ def test_propeller_multiview_within_0_5_mm_and_merge_on_surface(propeller_scans)
         dists.append(best)
     assert max(dists) < 0.6, f"median distances to the true surface {np.round(dists, 3)}"
     assert inl.sum() > 0
+
+
+@pytest.mark.slow
+def test_six_station_propeller_is_never_merged_wrong():
+    """Six stations: the upstream and downstream halves share only thin edges (true
+    cross-pair overlaps 0.00-0.22) and no pair finds the right placement between them.
+    Wrong joins (quality 0.14-0.37 of their overlap) merged the halves 230-250 mm apart
+    with every view reported converged; contradicted joins are refused now
+    (``multiview.CONTRADICTED``), and the half that is not joined is reported failed.
+    Measured: views 1-3 failed, the others within 0.08 mm of each other."""
+    V, F, S = propeller_scan_setup(n_views=6, seed=0)
+    scans = simulate_scans(V, F, S, points_per_view=100_000, noise_sigma_mm=0.5,
+                           outlier_fraction=0.01, seed=0, random_frames=True)
+    views = [s.view for s in scans]
+    res = register_views(views)
+    registered = [k for k in range(len(views)) if k not in res.failed]
+    assert len(registered) >= 3
+    for k in res.failed:
+        assert not res.views[k].converged
+    M = all_pair_errors([s.T_world_view for s in scans], res.T_world_view, views, BLADES,
+                        skip=tuple(res.failed))
+    assert np.nanmax(M) <= 0.5, (
+        f"registered views {registered} merged {np.nanmax(M):.1f} mm off (modulo the blade "
+        "turn) and not reported failed")
