@@ -175,10 +175,14 @@ class PreparedView:
         Not part of the shipped arrays (``to_npz_dict``); threads that ask at once may
         each build one, identical."""
         lvl = range(self.n_levels)[level]
-        cache = self.__dict__.setdefault("_trees", {})  # frozen: the fields stay as they are
+        cache = self._trees()
         if lvl not in cache:
             cache[lvl] = cKDTree(self.points[lvl])
         return cache[lvl]
+
+    def _trees(self) -> dict[int, cKDTree]:
+        """The cache of :meth:`tree` (frozen: the fields stay as they are)."""
+        return self.__dict__.setdefault("_tree_cache", {})
 
     def to_npz_dict(self) -> dict[str, np.ndarray]:
         """Arrays for ``numpy.savez`` (the service ships prepared views between workers)."""
@@ -377,5 +381,5 @@ def prepare_view(
         boundary=boundary_band(lvl_pts[-1], lvl_nrm[-1], 2.5 * voxels[-1], BAND_K, near),
         scanner_mm=scanner,
     )
-    prepared.__dict__["_trees"] = {len(voxels) - 1: fine_tree}  # the cache of :meth:`tree`
+    prepared._trees()[len(voxels) - 1] = fine_tree
     return prepared

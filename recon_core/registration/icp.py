@@ -89,24 +89,23 @@ def icp_point_to_plane(
         q, n = target[idx], target_normals[idx]
         if source_normals is not None:
             ok &= normals_agree(np.matmul(source_normals[None], R).reshape(-1, 3), n, signed)
-        ok = ok.reshape(-1, m)
-        enough = ok.sum(axis=1) >= 6
+        ok, q, n = ok.reshape(-1, m), q.reshape(-1, m, 3), n.reshape(-1, m, 3)
+        cnt = ok.sum(axis=1)
+        enough = cnt >= 6
         if not enough.all():  # too few pairs left: that run stops where it is
-            live, ok, p = live[enough], ok[enough], p[enough]
-            q, n = q.reshape(-1, m, 3)[enough], n.reshape(-1, m, 3)[enough]
+            live, ok, p, q, n, cnt = (x[enough] for x in (live, ok, p, q, n, cnt))
             if live.size == 0:
                 break
-        q, n = q.reshape(-1, m, 3), n.reshape(-1, m, 3)
         r = np.einsum("amk,amk->am", p - q, n)
         if scale_mm:
             s = np.full(live.size, float(scale_mm))
         else:
             s = np.maximum(1.4826 * _row_medians(np.abs(r), ok), 1e-9)
         w = np.where(ok, robust_weights(r, s[:, None], kernel), 0.0)
-        cnt = ok.sum(axis=1)[:, None]
-        c = np.einsum("am,amk->ak", ok.astype(np.float64), q) / cnt  # overlap centroids
+        okf = ok.astype(np.float64)
+        c = np.einsum("am,amk->ak", okf, q) / cnt[:, None]  # overlap centroids
         qc = q - c[:, None]
-        rho2 = np.einsum("am,amk,amk->a", ok.astype(np.float64), qc, qc) / cnt[:, 0]
+        rho2 = np.einsum("am,amk,amk->a", okf, qc, qc) / cnt
         pc = p - c[:, None]
         a = np.empty(pc.shape[:2] + (6,))  # (A, M, 6): [(p - c) x n, n]
         a[..., 0] = pc[..., 1] * n[..., 2] - pc[..., 2] * n[..., 1]

@@ -197,10 +197,11 @@ def joint_refine(
         # the tangential reach of a target point: its spacing (median neighbour distance)
         tan = float(np.median(tr.query(p[:: max(1, p.shape[0] // 2000)], k=2)[0][:, 1]))
         rough = roughness(p, nr, tr) if noise_mm is None else 0.0
-        pat = None
-        if surface == "quadric":
-            pat = patches[k] if patches is not None and patches[k] is not None else \
-                fit_patches(p, nr, tr)
+        pat = None if patches is None else patches[k]
+        if surface != "quadric":
+            pat = None
+        elif pat is None:
+            pat = fit_patches(p, nr, tr)
         return Target(p, nr, tr, bnd[k], tan, pat), rough
 
     made = list(map_ordered(target, range(n), threads))

@@ -39,7 +39,6 @@ from .parallel import map_ordered
 from .refine import Support, finish_selection, probe, start_selection
 from .results import MultiViewResult, PairRegistration, ViewRegistration
 
-
 #: a pair hypothesis whose quality is below this share of its overlap is contradicted by
 #: its near misses (:func:`.verify.evaluate`) and joins nothing. On the 6-view simulated
 #: propeller (100 k or 1 M points per view), whose two halves share only thin edges, no
