@@ -32,7 +32,9 @@ import open3d as o3d
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from recon_core.params.registration import RegistrationParams  # noqa: E402
 from recon_core.registration import register_views  # noqa: E402
+from recon_core.registration.despike import despike_views  # noqa: E402
 from recon_core.registration.features import choose_voxel_sizes, prepare_view  # noqa: E402
 from recon_core.registration.multiview import candidate_pairs, solve_multiview  # noqa: E402
 from recon_core.registration.pairwise import register_pair  # noqa: E402
@@ -132,8 +134,11 @@ def _propeller(n_views: int, points: int, seed: int = 0):
 
 
 def case_steps_1m(repeats: int) -> dict:
-    views, truth = _propeller(6, 1_000_000)
+    raw, truth = _propeller(6, 1_000_000)
     t0 = time.perf_counter()
+    despiked = despike_views(raw, RegistrationParams())
+    views = [v for v, _ in despiked]
+    td = time.perf_counter()
     coarse, fine = choose_voxel_sizes(views)
     prepared = [prepare_view(v, coarse, fine) for v in views]
     t1 = time.perf_counter()
@@ -146,7 +151,7 @@ def case_steps_1m(repeats: int) -> dict:
     # the same pairs through bare Open3D calls
     b0 = time.perf_counter()
     down, feats = [], []
-    for v in views:
+    for v in raw:
         pc = _cloud(v.points).voxel_down_sample(coarse)
         pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=2.5 * coarse, max_nn=30))
         down.append(pc)
@@ -166,6 +171,8 @@ def case_steps_1m(repeats: int) -> dict:
         "case": "propeller 6 x 1M steps",
         "points": [len(v) for v in views],
         "voxels_mm": [coarse, fine],
+        "despiked": [n for _, n in despiked],
+        "despike_s": td - t0,
         "prepare_s": t1 - t0,
         "pairs_s": t2 - t1,
         "solve_s": t3 - t2,

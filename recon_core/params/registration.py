@@ -91,6 +91,17 @@ class RegistrationParams(BaseModel):
         le=1.0,
         description="overlap a pair needs to enter the final joint refinement",
     )
+    despike: Literal["auto", "always", "never"] = Field(
+        "auto",
+        description="chord-test spikes out of each view before it is thinned (registration."
+        "despike): auto: structured views of at least despike_ratio x fine_points points, "
+        "where thinning lets isolated returns outweigh the surface; always: every view "
+        "(unstructured ones on sliced lines, slow); the scan itself is not changed",
+    )
+    despike_ratio: float = Field(
+        8.0, gt=0.0, le=1000.0,
+        description="despike auto: the points per fine-level point from which a view is despiked",
+    )
     fail_fitness: float = Field(
         0.05,
         ge=0.0,

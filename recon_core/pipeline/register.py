@@ -14,12 +14,16 @@ from ..params import PipelineParams
 from ..types import ProgressFn
 from .ingest import load_views, view_index
 from .stages import Phase, register_stage
-from .store import from_jsonable, load_view, to_jsonable
+from .store import from_jsonable, load_view, save_view, to_jsonable
 from .workspace import Workspace
 
 REGISTRATION = "work/register/registration.json"
 _SCALE = "work/register/scale.json"
 _PAIRS = "work/register/pairs.json"
+
+
+def _despiked_rel(k: int) -> str:
+    return f"work/register/despiked_{k:03d}.npz"
 
 
 def _prepared_rel(k: int) -> str:
@@ -40,16 +44,25 @@ def _hints(views) -> list[np.ndarray] | None:
 
 def _scale(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
     from ..registration import choose_voxel_sizes
+    from ..registration.despike import despike_views
 
     prm = params.registration
     views = load_views(ws)
     if len(views) < 2:
         ws.write_json(_SCALE, {"single_view": True})
         return
+    # dense structured views lose their spikes before the voxel sizes are chosen
+    # (registration.despike); the prepare units read the despiked copies
+    despiked = despike_views(views, prm)
+    for k, (view, n) in enumerate(despiked):
+        if n:
+            save_view(ws, _despiked_rel(k), view)
+    views = [v for v, _ in despiked]
     coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points)
     hints = _hints(views) if prm.use_hints != "never" else None
     ws.write_json(_SCALE, {"single_view": False, "coarse_mm": coarse, "fine_mm": fine,
-                           "use_hints": hints is not None})
+                           "use_hints": hints is not None,
+                           "despiked": [n for _, n in despiked]})
 
 
 def _single(ws: Workspace) -> bool:
@@ -67,7 +80,8 @@ def _prepare(ws: Workspace, params: PipelineParams, unit: str, progress: Progres
 
     k = int(unit)
     scale = ws.read_json(_SCALE)
-    view = load_view(ws, view_index(ws)[k]["file"])
+    despiked = scale.get("despiked", [0] * (k + 1))[k] > 0
+    view = load_view(ws, _despiked_rel(k) if despiked else view_index(ws)[k]["file"])
     prepared = prepare_view(view, scale["coarse_mm"], scale["fine_mm"], params.registration.n_levels)
     ws.write_arrays(_prepared_rel(k), **prepared.to_npz_dict())
 
@@ -132,8 +146,10 @@ def _solve(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -
     hints = _hints(load_views(ws)) if ws.read_json(_SCALE)["use_hints"] else None
     res = solve_multiview(n, results, prepared, params.registration, hints, progress)
     out = res.to_dict()
-    for v, e in zip(out["views"], entries, strict=True):
+    counts = ws.read_json(_SCALE).get("despiked", [0] * n)
+    for v, e, c in zip(out["views"], entries, counts, strict=True):
         v["name"] = e["name"]
+        v["despiked"] = int(c)
     ws.write_json(REGISTRATION, out)
 
 

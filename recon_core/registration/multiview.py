@@ -3,7 +3,8 @@
 The orchestrator of the registration stage (DESIGN.md section 2), one step per
 function so the service can spread the per-view and per-pair work over workers:
 
-1. :func:`choose_voxel_sizes` / :func:`prepare_view` per view (:mod:`.features`);
+1. :func:`.despike.despike_views` (dense structured views lose their spikes first),
+   then :func:`choose_voxel_sizes` / :func:`prepare_view` per view (:mod:`.features`);
 2. :func:`candidate_pairs`: every pair (or, with pose hints, the pairs whose hinted
    extents meet);
 3. :func:`register_pair` per pair (:mod:`.pairwise`), stopped at the middle pyramid
@@ -30,6 +31,7 @@ from ..errors import ParameterError, RegistrationError
 from ..params.registration import RegistrationParams
 from ..types import ProgressFn, View, invert_rigid, report_progress, transform_points
 from .confidence import pair_confidence, view_constraints
+from .despike import despike_views, with_despiked
 from .features import PreparedView, choose_voxel_sizes, prepare_view
 from .graph import search_configurations
 from .joint import CONVERGED_STEP
@@ -241,6 +243,9 @@ def register_views(
         raise ParameterError(f"need at least two views to register, got {len(views)}")
     t0 = time.perf_counter()
     report_progress(progress, 0.0, "choosing voxel sizes")
+    despiked = despike_views(views, prm)
+    views = [v for v, _ in despiked]
+    t_despike = time.perf_counter() - t0
     coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points, prm.threads)
     prepared = []
     for k, p in enumerate(map_ordered(lambda v: prepare_view(v, coarse, fine, prm.n_levels),
@@ -269,10 +274,10 @@ def register_views(
         return None
 
     res = solve_multiview(len(views), results, prepared, prm, hints, sub_progress)
-    timings = {"prepare_s": t1 - t0, "pairs_s": t2 - t1, **res.timings,
+    timings = {"despike_s": t_despike, "prepare_s": t1 - t0, "pairs_s": t2 - t1, **res.timings,
                "total_s": time.perf_counter() - t0}
-    return MultiViewResult(res.views, res.pairs, res.reference, res.warnings, timings,
-                           res.voxels_mm)
+    return MultiViewResult(with_despiked(res.views, [n for _, n in despiked]), res.pairs,
+                           res.reference, res.warnings, timings, res.voxels_mm)
 
 
 def merge_views(

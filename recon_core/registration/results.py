@@ -30,6 +30,8 @@ class ViewRegistration:
         constraint: :class:`.confidence.ViewConstraint` as a dict (weakest motion,
             eigenvalues, threshold), or None.
         constraint_note: one line saying why it is flagged ("" otherwise).
+        despiked: raw points the registration left out as spikes (:mod:`.despike`;
+            the scan keeps them: filtering decides what the merged cloud keeps).
     """
 
     name: str
@@ -43,6 +45,7 @@ class ViewRegistration:
     slip_mm: float | None = None
     constraint: dict | None = None
     constraint_note: str = ""
+    despiked: int = 0
 
     def to_dict(self) -> dict:
         return {
@@ -57,6 +60,7 @@ class ViewRegistration:
             "slip_mm": _num(self.slip_mm) if self.slip_mm is not None else None,
             "constraint": self.constraint,
             "constraint_note": self.constraint_note,
+            "despiked": self.despiked,
         }
 
 
