@@ -32,12 +32,8 @@ import open3d as o3d
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from recon_core.params.registration import RegistrationParams  # noqa: E402
 from recon_core.registration import register_views  # noqa: E402
-from recon_core.registration.despike import despike_views  # noqa: E402
-from recon_core.registration.features import choose_voxel_sizes, prepare_view  # noqa: E402
-from recon_core.registration.multiview import candidate_pairs, solve_multiview  # noqa: E402
-from recon_core.registration.pairwise import register_pair  # noqa: E402
+from recon_core.registration.features import choose_voxel_sizes  # noqa: E402
 from tests.core.registration_helpers import all_pair_errors, bunny_views  # noqa: E402
 
 _reg = o3d.pipelines.registration
@@ -135,19 +131,14 @@ def _propeller(n_views: int, points: int, seed: int = 0):
 
 def case_steps_1m(repeats: int) -> dict:
     raw, truth = _propeller(6, 1_000_000)
+    # ours: the product's path (register_views), its own per-step timings
     t0 = time.perf_counter()
-    despiked = despike_views(raw, RegistrationParams())
-    views = [v for v, _ in despiked]
-    td = time.perf_counter()
-    coarse, fine = choose_voxel_sizes(views)
-    prepared = [prepare_view(v, coarse, fine) for v in views]
-    t1 = time.perf_counter()
-    pairs = candidate_pairs(prepared)
-    results = [register_pair(prepared[i], prepared[j], i=i, j=j, finest_level=1)
-               for i, j in pairs]
-    t2 = time.perf_counter()
-    res = solve_multiview(len(views), results, prepared)
+    res = register_views(raw)
     t3 = time.perf_counter()
+    tm = res.timings
+    views = raw
+    coarse, fine = res.voxels_mm
+    pairs = [(p.i, p.j) for p in res.pairs]
     # the same pairs through bare Open3D calls
     b0 = time.perf_counter()
     down, feats = [], []
@@ -171,16 +162,16 @@ def case_steps_1m(repeats: int) -> dict:
         "case": "propeller 6 x 1M steps",
         "points": [len(v) for v in views],
         "voxels_mm": [coarse, fine],
-        "despiked": [n for _, n in despiked],
-        "despike_s": td - t0,
-        "prepare_s": t1 - t0,
-        "pairs_s": t2 - t1,
-        "solve_s": t3 - t2,
+        "despiked": [v.despiked for v in res.views],
+        "despike_s": tm["despike_s"],
+        "prepare_s": tm["prepare_s"],
+        "pairs_s": tm["pairs_s"],
+        "solve_s": tm["graph_s"] + tm["refine_s"],
         "total_s": t3 - t0,
         "open3d_prepare_s": b1 - b0,
         "open3d_pairs_s": b2 - b1,
-        "overhead_prepare": (t1 - t0) / (b1 - b0),
-        "overhead_pairs": (t2 - t1) / (b2 - b1),
+        "overhead_prepare": tm["prepare_s"] / (b1 - b0),
+        "overhead_pairs": tm["pairs_s"] / (b2 - b1),
         "errors_mod_blades": _errors(truth, res.T_world_view, views, 4, res.failed),
         "failed_views": res.failed,
     }
