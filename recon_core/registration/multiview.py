@@ -14,7 +14,9 @@ function so the service can spread the per-view and per-pair work over workers:
    joint point-to-plane least squares over every overlapping pair at the fine level
    (:mod:`.joint`); views that end up on no other view are reported failed, and views
    whose overlaps together leave a motion nearly free are flagged weakly constrained
-   (:func:`.confidence.view_constraints`, from the joint system's marginal information).
+   (:func:`.confidence.view_constraints`, from the joint system's marginal information);
+   a merge that puts one view where another's scanner saw through is solved again
+   without the views that contradict it, which are reported failed (:mod:`.freespace`).
 
 :func:`register_views` chains them; :func:`merge_views` concatenates the registered
 views (never the failed ones).
@@ -33,6 +35,7 @@ from ..types import ProgressFn, View, invert_rigid, report_progress, transform_p
 from .confidence import pair_confidence, view_constraints
 from .despike import despike_views, with_despiked
 from .features import PreparedView, choose_voxel_sizes, prepare_view
+from .freespace import conflict_drops
 from .graph import search_configurations
 from .joint import CONVERGED_STEP
 from .matching import PairStats
@@ -48,7 +51,9 @@ from .results import MultiViewResult, PairRegistration, ViewRegistration
 #: hypotheses with quality 0.14-0.37 of their overlap merged the halves 230-250 mm apart
 #: with every view reported converged; the right placements of the same pairs score
 #: 0.64-0.88 of their overlap, well-overlapping pairs 0.8-0.9. Now the half that cannot
-#: be joined is reported failed
+#: be joined is reported failed. Once the spikes are gone (:mod:`.despike`) wrong joins of
+#: that layout score 0.41-0.71: no ratio separates them, the free-space check does
+#: (:mod:`.freespace`)
 CONTRADICTED = 0.4
 
 
@@ -101,39 +106,42 @@ def solve_multiview(
         raise ParameterError("prepared must have one entry per view")
     t0 = time.perf_counter()
     warnings: list[str] = []
-    cands = []
     for pr in pair_results:
         if not (0 <= pr.i < n_views and 0 <= pr.j < n_views) or pr.i == pr.j:
             raise ParameterError(f"pair result with bad indices ({pr.i}, {pr.j})")
-        for h_idx, h in enumerate(pr.alternatives):
-            if (h.overlap < prm.min_overlap or h.quality < 0.5 * prm.min_overlap
-                    or h.quality < CONTRADICTED * h.overlap):
-                continue  # too small, or contradicted by near misses (verify.evaluate)
-            if pr.i < pr.j:
-                cands.append((h.quality, pr.i, pr.j, h_idx, h.T_a_b, h.information))
-            else:  # store as (j, i): invert the transform, move the information
-                Ti = invert_rigid(h.T_a_b)
-                Ad = _adjoint(h.T_a_b)
-                cands.append((h.quality, pr.j, pr.i, h_idx, Ti, Ad.T @ h.information @ Ad))
     v0 = max(p.voxels_mm[0] for p in prepared)
     vf = max(p.voxels_mm[-1] for p in prepared)
     probes = [probe(p) for p in prepared]
     support = Support(prepared, v0, prm.threads)
-    configs = search_configurations(n_views, cands, probes, 2.0 * v0, support,
-                                    placement=support.placement)[:2]
-    t1 = time.perf_counter()
     inlier_mm = 2.5 * float(np.median([p.noise_mm for p in prepared]))
-    best = None
-    starts = map_ordered(lambda sel: start_selection(sel, prepared, prm, hints, v0, vf,
-                                                     inlier_mm),
-                         [sel for _, sel in configs], prm.threads)
-    for k_cfg, sts in enumerate(starts):  # the selections compared after pass 1, in order
-        for st in sts:
-            if best is None or st.score > best.score * 1.01:
-                best = st
-        report_progress(progress, 0.5 * (k_cfg + 1) / len(configs), "joint refinement")
-    T, members, reasons, jr, ref = finish_selection(best, prepared, prm, hints, v0, vf,
-                                                    inlier_mm)
+    t_graph = time.perf_counter() - t0
+    # a merge that puts one view where another's scanner saw through is solved again
+    # without the views that contradict it (.freespace), which are reported failed
+    excluded: dict[int, str] = {}
+    while True:
+        kept = [pr for pr in pair_results if pr.i not in excluded and pr.j not in excluded]
+        tg = time.perf_counter()
+        configs = search_configurations(n_views, _candidates(kept, prm), probes, 2.0 * v0,
+                                        support, placement=support.placement)[:2]
+        t_graph += time.perf_counter() - tg
+        best = None
+        starts = map_ordered(lambda sel: start_selection(sel, prepared, prm, hints, v0, vf,
+                                                         inlier_mm),
+                             [sel for _, sel in configs], prm.threads)
+        for k_cfg, sts in enumerate(starts):  # the selections compared after pass 1, in order
+            for st in sts:
+                if best is None or st.score > best.score * 1.01:
+                    best = st
+            report_progress(progress, 0.5 * (k_cfg + 1) / len(configs), "joint refinement")
+        T, members, reasons, jr, ref = finish_selection(best, prepared, prm, hints, v0, vf,
+                                                        inlier_mm)
+        registered = [k for k in range(n_views) if k not in reasons and k not in excluded]
+        drops = conflict_drops(prepared, T, registered, prm.threads)
+        if not drops:
+            break
+        excluded.update(drops)
+    reasons = {**reasons, **excluded}
+    t1 = t0 + t_graph
     report_progress(progress, 1.0, "joint refinement done")
     t3 = time.perf_counter()
     cons = {}
@@ -168,6 +176,23 @@ def solve_multiview(
     timings = {"graph_s": t1 - t0, "refine_s": t3 - t1}
     return MultiViewResult(tuple(views_out), tuple(pairs_out), ref, tuple(warnings), timings,
                            (v0, vf))
+
+
+def _candidates(pair_results: list[PairResult], prm: RegistrationParams) -> list[tuple]:
+    """The verified hypotheses that may join views, each stored as (i, j), i < j."""
+    cands = []
+    for pr in pair_results:
+        for h_idx, h in enumerate(pr.alternatives):
+            if (h.overlap < prm.min_overlap or h.quality < 0.5 * prm.min_overlap
+                    or h.quality < CONTRADICTED * h.overlap):
+                continue  # too small, or contradicted by near misses (verify.evaluate)
+            if pr.i < pr.j:
+                cands.append((h.quality, pr.i, pr.j, h_idx, h.T_a_b, h.information))
+            else:  # store as (j, i): invert the transform, move the information
+                Ti = invert_rigid(h.T_a_b)
+                Ad = _adjoint(h.T_a_b)
+                cands.append((h.quality, pr.j, pr.i, h_idx, Ti, Ad.T @ h.information @ Ad))
+    return cands
 
 
 def _adjoint(T: np.ndarray) -> np.ndarray:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from recon_core.params.registration import RegistrationParams
 from recon_core.registration import choose_voxel_sizes, prepare_view, register_pair, register_views
 from recon_core.synthetic import (
     WigleySurface,
@@ -244,18 +245,24 @@ def test_propeller_multiview_within_0_5_mm_and_merge_on_surface(propeller_scans)
 
 
 @pytest.mark.slow
-def test_six_station_propeller_is_never_merged_wrong():
+@pytest.mark.parametrize("despike", ["auto", "always"])
+def test_six_station_propeller_is_never_merged_wrong(despike):
     """Six stations: the upstream and downstream halves share only thin edges (true
     cross-pair overlaps 0.00-0.22) and no pair finds the right placement between them.
     Wrong joins (quality 0.14-0.37 of their overlap) merged the halves 230-250 mm apart
     with every view reported converged; contradicted joins are refused now
     (``multiview.CONTRADICTED``), and the half that is not joined is reported failed.
-    Measured: views 1-3 failed, the others within 0.08 mm of each other."""
+    Measured: views 1-3 failed, the others within 0.08 mm of each other.
+    Despiked (``always``; auto leaves 100 k views alone) the wrong joins score as well as
+    right ones and the halves were merged 231 mm apart: the free-space check
+    (``registration.freespace``) finds 15-19 % of one half's points where the other's
+    scanners saw through, and views 0, 4, 5 are reported failed (the others within
+    0.09 mm)."""
     V, F, S = propeller_scan_setup(n_views=6, seed=0)
     scans = simulate_scans(V, F, S, points_per_view=100_000, noise_sigma_mm=0.5,
                            outlier_fraction=0.01, seed=0, random_frames=True)
     views = [s.view for s in scans]
-    res = register_views(views)
+    res = register_views(views, RegistrationParams(despike=despike))
     registered = [k for k in range(len(views)) if k not in res.failed]
     assert len(registered) >= 3
     for k in res.failed:
