@@ -132,7 +132,9 @@ def solve_multiview(
             for st in sts:
                 if best is None or st.score > best.score * 1.01:
                     best = st
-            report_progress(progress, 0.5 * (k_cfg + 1) / len(configs), "joint refinement")
+            # a solve again after a free-space conflict stays at the progress reached
+            done = 1.0 if excluded else (k_cfg + 1) / len(configs)
+            report_progress(progress, 0.5 * done, "joint refinement")
         T, members, reasons, jr, ref = finish_selection(best, prepared, prm, hints, v0, vf,
                                                         inlier_mm)
         registered = [k for k in range(n_views) if k not in reasons and k not in excluded]
