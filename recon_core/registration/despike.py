@@ -3,17 +3,17 @@
 Voxel thinning keeps an isolated return (a mixed pixel, a spike off the surface) as a
 whole point of the pyramid, while a surface voxel averages all the returns in it. In a
 view of N returns thinned to about M fine points (``RegistrationParams.fine_points``)
-one isolated return therefore weighs about N / M surface returns: at 100 k returns and
-M = 30 k, 1 % of spikes are 3-5 % of the fine level, which the robust ICP shrugs off;
-at 1 M returns they are 26-32 % of the fine level and 60-70 % of the coarse one, where
-the FPFH features are computed (measured on the simulated propeller with 1 % of
-outliers), and such views do not register.
+one isolated return therefore weighs about N / M surface returns. Measured against the
+true meshes with 1 % of outliers: at 100 k returns (simulated hull) 3.6-5.2 % of the fine
+level is off the surface, which the robust ICP tolerates; at 1 M returns (simulated
+propeller) 26-32 % of the fine level and 59-69 % of the coarse one, where the FPFH
+features are computed, and such views did not register.
 
 On a structured view the scan lines exist, so the paper's chord test
 (:func:`recon_core.filtering.remove_chord_noise`, rows then columns, ε estimated from
 the view's own chord heights) removes them in the view's own frame, before anything
-else: 98 % of the injected spikes at 1.4 % of the surface returns on the 1 M propeller
-views, about 1 s per view. ``RegistrationParams.despike`` "auto" does this for
+else: 98 % of the injected spikes at 0.8-1.6 % of the surface returns on the 1 M
+propeller views, 1.6-1.9 s per view. ``RegistrationParams.despike`` "auto" does this for
 structured views of at least ``despike_ratio`` x ``fine_points`` returns; "always"
 also builds lines by slicing for an unstructured view (about 10 s per 1 M points).
 The points removed here are not removed from the scan: the filtering stage decides what
@@ -30,8 +30,11 @@ from ..types import View
 from .parallel import map_ordered
 from .results import ViewRegistration
 
-#: one round of the chord test: on the 1 M propeller views a second round removed
-#: 0.02 % more returns and nothing more of the spikes
+#: rounds of the chord test (the filtering stage's default). One round removes the same
+#: share of the spikes (98 %) in 1.0 s instead of 1.6-1.9 s per 1 M view, and 0.02 % fewer
+#: surface returns; but on the 6-station 1 M propeller (seed 0) that small difference
+#: turned a right merge (0.16 mm) into a wrong one (254 mm; the free-space check now
+#: reports such a merge half failed): the layout is that fragile, the rounds are kept
 ROUNDS = 3
 
 
