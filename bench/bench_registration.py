@@ -136,7 +136,6 @@ def case_steps_1m(repeats: int) -> dict:
     res = register_views(raw)
     t3 = time.perf_counter()
     tm = res.timings
-    views = raw
     coarse, fine = res.voxels_mm
     pairs = [(p.i, p.j) for p in res.pairs]
     # the same pairs through bare Open3D calls
@@ -160,7 +159,7 @@ def case_steps_1m(repeats: int) -> dict:
     b2 = time.perf_counter()
     return {
         "case": "propeller 6 x 1M steps",
-        "points": [len(v) for v in views],
+        "points": [len(v) for v in raw],
         "voxels_mm": [coarse, fine],
         "despiked": [v.despiked for v in res.views],
         "despike_s": tm["despike_s"],
@@ -172,7 +171,7 @@ def case_steps_1m(repeats: int) -> dict:
         "open3d_pairs_s": b2 - b1,
         "overhead_prepare": tm["prepare_s"] / (b1 - b0),
         "overhead_pairs": tm["pairs_s"] / (b2 - b1),
-        "errors_mod_blades": _errors(truth, res.T_world_view, views, 4, res.failed),
+        "errors_mod_blades": _errors(truth, res.T_world_view, raw, 4, res.failed),
         "failed_views": res.failed,
     }
 

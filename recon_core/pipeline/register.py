@@ -1,12 +1,15 @@
-"""Stage ``register``: voxel sizes → prepared views (per view) → pairs (per pair) → graph.
+"""Stage ``register``: despike (per view) → voxel sizes → prepared views (per view) →
+pairs (per pair) → graph.
 
 The same steps as :func:`recon_core.registration.register_views`, split at the points
-where the work can spread over workers: each view's pyramid and features, each
-pair's hypotheses and verification. The result is ``work/register/registration.json``
+where the work can spread over workers: each view's despike, each view's pyramid and
+features, each pair's hypotheses and verification. The result is ``work/register/registration.json``
 (``MultiViewResult.to_dict()``), the poses every later stage uses.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -23,7 +26,7 @@ _PAIRS = "work/register/pairs.json"
 
 
 def _despiked_rel(k: int) -> str:
-    return f"work/register/despiked_{k:03d}.npz"
+    return f"work/register/despiked_{k:03d}"
 
 
 def _prepared_rel(k: int) -> str:
@@ -40,29 +43,47 @@ def _hints(views) -> list[np.ndarray] | None:
     return None
 
 
-# ---------------------------------------------------------------- phase 1: scale
+# ---------------------------------------------------------------- phase 1: despike, scale
+
+def _despike_units(ws: Workspace, params: PipelineParams) -> list[str]:
+    n = len(view_index(ws))
+    return [str(k) for k in range(n)] if n >= 2 else []
+
+
+def _despike(ws: Workspace, params: PipelineParams, unit: str, progress: ProgressFn | None) -> None:
+    """A dense structured view loses its spikes (registration.despike): the copy and
+    the count, for the voxel sizes and the prepare units."""
+    from ..registration.despike import despike, wants_despike
+
+    k = int(unit)
+    view = load_view(ws, view_index(ws)[k]["file"])
+    n = 0
+    if wants_despike(view, params.registration):
+        view, n = despike(view)
+        if n:
+            save_view(ws, _despiked_rel(k) + ".npz", view)
+    ws.write_json(_despiked_rel(k) + ".json", {"despiked": n})
+
+
+def _despiked_view(ws: Workspace, k: int, n_despiked: int):
+    return load_view(ws, _despiked_rel(k) + ".npz" if n_despiked else view_index(ws)[k]["file"])
+
 
 def _scale(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
     from ..registration import choose_voxel_sizes
-    from ..registration.despike import despike_views
 
     prm = params.registration
-    views = load_views(ws)
-    if len(views) < 2:
+    n = len(view_index(ws))
+    if n < 2:
         ws.write_json(_SCALE, {"single_view": True})
         return
-    # dense structured views lose their spikes before the voxel sizes are chosen
-    # (registration.despike); the prepare units read the despiked copies
-    despiked = despike_views(views, prm)
-    for k, (view, n) in enumerate(despiked):
-        if n:
-            save_view(ws, _despiked_rel(k), view)
-    views = [v for v, _ in despiked]
+    # the voxel sizes are chosen on the despiked views
+    counts = [int(ws.read_json(_despiked_rel(k) + ".json")["despiked"]) for k in range(n)]
+    views = [_despiked_view(ws, k, c) for k, c in enumerate(counts)]
     coarse, fine = choose_voxel_sizes(views, prm.coarse_points, prm.fine_points)
     hints = _hints(views) if prm.use_hints != "never" else None
     ws.write_json(_SCALE, {"single_view": False, "coarse_mm": coarse, "fine_mm": fine,
-                           "use_hints": hints is not None,
-                           "despiked": [n for _, n in despiked]})
+                           "use_hints": hints is not None, "despiked": counts})
 
 
 def _single(ws: Workspace) -> bool:
@@ -80,8 +101,7 @@ def _prepare(ws: Workspace, params: PipelineParams, unit: str, progress: Progres
 
     k = int(unit)
     scale = ws.read_json(_SCALE)
-    despiked = scale.get("despiked", [0] * (k + 1))[k] > 0
-    view = load_view(ws, _despiked_rel(k) if despiked else view_index(ws)[k]["file"])
+    view = _despiked_view(ws, k, scale["despiked"][k])
     prepared = prepare_view(view, scale["coarse_mm"], scale["fine_mm"], params.registration.n_levels)
     ws.write_arrays(_prepared_rel(k), **prepared.to_npz_dict())
 
@@ -129,6 +149,7 @@ def _register_pair(ws: Workspace, params: PipelineParams, unit: str,
 
 def _solve(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -> None:
     from ..registration import solve_multiview
+    from ..registration.despike import with_despiked
 
     entries = view_index(ws)
     if _single(ws):
@@ -143,13 +164,12 @@ def _solve(ws: Workspace, params: PipelineParams, progress: ProgressFn | None) -
     n = len(entries)
     prepared = [_load_prepared(ws, k) for k in range(n)]
     results = [load_pair_result(ws, i, j) for i, j in ws.read_json(_PAIRS)]
-    hints = _hints(load_views(ws)) if ws.read_json(_SCALE)["use_hints"] else None
+    scale = ws.read_json(_SCALE)
+    hints = _hints(load_views(ws)) if scale["use_hints"] else None
     res = solve_multiview(n, results, prepared, params.registration, hints, progress)
-    out = res.to_dict()
-    counts = ws.read_json(_SCALE).get("despiked", [0] * n)
-    for v, e, c in zip(out["views"], entries, counts, strict=True):
+    out = replace(res, views=with_despiked(res.views, scale["despiked"])).to_dict()
+    for v, e in zip(out["views"], entries, strict=True):
         v["name"] = e["name"]
-        v["despiked"] = int(c)
     ws.write_json(REGISTRATION, out)
 
 
@@ -174,7 +194,7 @@ def load_pair_result(ws: Workspace, i: int, j: int):
 
 register_stage(
     "register",
-    Phase("register", "scale", None, None, _scale),
+    Phase("register", "scale", _despike_units, _despike, _scale),
     Phase("register", "prepare", _view_units, _prepare, _choose_pairs),
     Phase("register", "pairs", _pair_units, _register_pair, _solve),
 )

@@ -24,6 +24,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from ..filtering.chain import view_line_sets
+from ..filtering.chord import remove_chord_noise
 from ..params.filtering import FilterParams
 from ..params.registration import RegistrationParams
 from ..types import View
@@ -49,9 +51,6 @@ def wants_despike(view: View, params: RegistrationParams) -> bool:
 
 def despike(view: View) -> tuple[View, int]:
     """The view without the returns the chord test marks as spikes, and their count."""
-    from ..filtering.chain import view_line_sets
-    from ..filtering.chord import remove_chord_noise
-
     lines = view_line_sets(view, FilterParams())
     keep, _ = remove_chord_noise(view.points, lines, max_iterations=ROUNDS)
     return view.subset(keep), int(keep.size - keep.sum())

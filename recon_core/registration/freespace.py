@@ -34,8 +34,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..types import invert_rigid, transform_points
 from .features import PreparedView
 from .parallel import map_ordered
+from .refine import probe
 
 #: returns of view i compared with each point of view j, nearest by direction
 K = 8
@@ -62,9 +64,9 @@ def violation_shares(prepared: list[PreparedView], T_world_view: list[np.ndarray
     V = np.full((n, n), np.nan)
     centre, radius = {}, {}
     for k in views:
-        c = prepared[k].points[-1].mean(axis=0)
+        c = prepared[k].centroid
         radius[k] = float(np.linalg.norm(prepared[k].points[-1] - c, axis=1).max())
-        centre[k] = T_world_view[k][:3, :3] @ c + T_world_view[k][:3, 3]
+        centre[k] = transform_points(T_world_view[k], c[None])[0]
     tested = [i for i in views if prepared[i].scanner_mm is not None]
     rays = dict(zip(tested, map_ordered(lambda i: _rays(prepared[i]), tested, threads),
                     strict=True))
@@ -75,10 +77,8 @@ def violation_shares(prepared: list[PreparedView], T_world_view: list[np.ndarray
         i, j = ij
         tree, r_i = rays[i]
         s, v = prepared[i].scanner_mm, prepared[i].voxels_mm[-1]
-        T = np.linalg.solve(T_world_view[i], T_world_view[j])
-        pj = prepared[j].points[-1]
-        pj = pj[:: max(1, pj.shape[0] // SAMPLE)]
-        q = pj @ T[:3, :3].T + T[:3, 3] - s
+        T_ij = invert_rigid(T_world_view[i]) @ T_world_view[j]
+        q = transform_points(T_ij, probe(prepared[j], SAMPLE)) - s
         r_q = np.linalg.norm(q, axis=1)
         k = min(K, r_i.shape[0])
         dist, idx = tree.query(q / r_q[:, None], k=k)

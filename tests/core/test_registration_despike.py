@@ -67,3 +67,23 @@ def test_dense_propeller_with_mixed_pixels_registers():
     assert all(v.despiked > 0.005 * len(s.view) for v, s in zip(res.views, scans, strict=True))
     M = all_pair_errors([s.T_world_view for s in scans], res.T_world_view, views, BLADES)
     assert np.nanmax(M) <= 0.5, f"worst pair {np.nanmax(M):.3f} mm (modulo the blade turn)"
+
+
+@pytest.mark.slow
+def test_pipeline_despikes_per_view_and_reports_it(tmp_path):
+    """The register stage's despike units: the copies the voxel sizes and the prepare
+    units use, and the counts in registration.json (here forced on small views)."""
+    from recon_core.pipeline.ingest import load_views
+
+    from .pipeline_helpers import run_job
+
+    scans = _propeller(5, 20_000, 0)
+    ws = run_job(scans, tmp_path, {"registration": {"despike": "always"}}, until="register")
+    views = load_views(ws)
+    assert all(v.is_structured for v in views)
+    reg = ws.read_json("work/register/registration.json")
+    scale = ws.read_json("work/register/scale.json")
+    expected = [despike(v)[1] for v in views]
+    assert [v["despiked"] for v in reg["views"]] == scale["despiked"] == expected
+    assert all(n > 0.005 * len(v) for n, v in zip(expected, views, strict=True))
+    assert not any(v["failed"] for v in reg["views"])
